@@ -1,0 +1,1 @@
+# optimizer/: hf_opt (NLopt and Ipopt drivers). Filled by the optimisation issue.

@@ -1,0 +1,61 @@
+/// \file error.hpp
+/// \brief The two exception channels of hydroflex (STYLE.md convention 4).
+///
+/// - hf::Error: a broken precondition or internal inconsistency (HF_VERIFY, always on).
+/// - hf::InputError: bad user input, carrying the key path of the offending input (for example
+///   "geometry.distributions.r_over_R[3]") so that the YAML loader can add file:line:column.
+/// Numerical outcomes (no convergence, not positive definite) are *not* exceptions: they come back
+/// as an hf::Status with a message (status.hpp).
+#pragma once
+
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace hf {
+
+/// Broken precondition or internal error; what() starts with file:line of the check.
+class Error : public std::runtime_error {
+ public:
+  explicit Error(const std::string& what) : std::runtime_error(what) {}
+};
+
+/// Invalid input. key() is the dotted key path of the offending input ("" when unknown).
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string key, const std::string& message)
+      : std::runtime_error(message), key_(std::move(key)) {}
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string key_;
+};
+
+}  // namespace hf
+
+/// Always-on check: throws hf::Error("file:line: message") when cond is false.
+/// Usage: HF_VERIFY(n > 0, "n = " << n << " must be positive");
+#define HF_VERIFY(cond, msg)                                                \
+  do {                                                                      \
+    if (!(cond)) {                                                          \
+      std::ostringstream hf_verify_os_;                                     \
+      hf_verify_os_ << __FILE__ << ":" << __LINE__ << ": " << msg;          \
+      throw ::hf::Error(hf_verify_os_.str());                               \
+    }                                                                       \
+  } while (false)
+
+/// Input check: throws hf::InputError(key, message) when cond is false.
+#define HF_INPUT_CHECK(cond, key, msg)                                      \
+  do {                                                                      \
+    if (!(cond)) {                                                          \
+      std::ostringstream hf_input_os_;                                      \
+      hf_input_os_ << msg;                                                  \
+      throw ::hf::InputError((key), hf_input_os_.str());                    \
+    }                                                                       \
+  } while (false)
+
+#ifdef NDEBUG
+#define HF_ASSERT(cond) ((void)0)
+#else
+#define HF_ASSERT(cond) HF_VERIFY(cond, "assertion failed: " #cond)
+#endif

@@ -1,0 +1,102 @@
+#include "parametrization/geometry/design_vector.hpp"
+
+#include "parametrization/core/error.hpp"
+
+namespace hf {
+
+BladeQuantity ParseBladeQuantity(const std::string& n, const std::string& key) {
+  if (n == "chord") return BladeQuantity::kChord;
+  if (n == "pitch") return BladeQuantity::kPitch;
+  if (n == "skew") return BladeQuantity::kSkew;
+  if (n == "rake") return BladeQuantity::kRake;
+  if (n == "camber") return BladeQuantity::kCamber;
+  if (n == "thickness") return BladeQuantity::kThickness;
+  throw InputError(key, "unknown blade quantity '" + n +
+                            "'; allowed: chord, pitch, skew, rake, camber, thickness");
+}
+
+std::string ToString(BladeQuantity q) {
+  switch (q) {
+    case BladeQuantity::kChord: return "chord";
+    case BladeQuantity::kPitch: return "pitch";
+    case BladeQuantity::kSkew: return "skew";
+    case BladeQuantity::kRake: return "rake";
+    case BladeQuantity::kCamber: return "camber";
+    case BladeQuantity::kThickness: return "thickness";
+  }
+  return "?";
+}
+
+RadialDistribution& Distribution(PropellerParams& p, BladeQuantity q) {
+  switch (q) {
+    case BladeQuantity::kChord: return p.chord;
+    case BladeQuantity::kPitch: return p.pitch;
+    case BladeQuantity::kSkew: return p.skew_deg;
+    case BladeQuantity::kRake: return p.rake;
+    case BladeQuantity::kCamber: return p.camber;
+    case BladeQuantity::kThickness: return p.thickness;
+  }
+  return p.pitch;
+}
+
+const RadialDistribution& Distribution(const PropellerParams& p, BladeQuantity q) {
+  return Distribution(const_cast<PropellerParams&>(p), q);
+}
+
+DesignVector::DesignVector(PropellerParams baseline, std::vector<DesignVariable> variables)
+    : base_(std::move(baseline)), vars_(std::move(variables)) {
+  for (std::size_t i = 0; i < vars_.size(); ++i) {
+    const auto& v = vars_[i];
+    const std::string key = "optimizer.variables[" + std::to_string(i) + "]";
+    HF_INPUT_CHECK(!v.name.empty(), key + ".name", "design variable " << i << " has no name");
+    for (std::size_t j = 0; j < i; ++j)
+      HF_INPUT_CHECK(vars_[j].name != v.name, key + ".name", "design variable name '" << v.name << "' is used twice");
+    const int n = static_cast<int>(Distribution(base_, v.quantity).values().size());
+    HF_INPUT_CHECK(v.index >= -1 && v.index < n, key + ".index",
+                   "control index " << v.index << " of '" << v.name << "' is outside [-1, " << n - 1 << "]");
+    HF_INPUT_CHECK(v.lower < v.upper, key + ".lower",
+                   "bounds of '" << v.name << "': lower = " << v.lower << " must be < upper = " << v.upper);
+    HF_INPUT_CHECK(v.lower <= v.initial() && v.initial() <= v.upper, key + ".lower",
+                   "bounds of '" << v.name << "' [" << v.lower << ", " << v.upper
+                                 << "] must contain the baseline value " << v.initial());
+  }
+}
+
+std::vector<double> DesignVector::Initial() const {
+  std::vector<double> x;
+  for (const auto& v : vars_) x.push_back(v.initial());
+  return x;
+}
+std::vector<double> DesignVector::Lower() const {
+  std::vector<double> x;
+  for (const auto& v : vars_) x.push_back(v.lower);
+  return x;
+}
+std::vector<double> DesignVector::Upper() const {
+  std::vector<double> x;
+  for (const auto& v : vars_) x.push_back(v.upper);
+  return x;
+}
+
+PropellerParams DesignVector::Apply(const std::vector<double>& x) const {
+  HF_VERIFY(static_cast<int>(x.size()) == size(),
+            "design vector has " << x.size() << " entries, expected " << size());
+  PropellerParams p = base_;
+  for (std::size_t i = 0; i < vars_.size(); ++i) {
+    const auto& v = vars_[i];
+    HF_INPUT_CHECK(x[i] >= v.lower && x[i] <= v.upper, "optimizer.variables[" + std::to_string(i) + "]",
+                   "design variable '" << v.name << "' = " << x[i] << " is outside [" << v.lower << ", "
+                                       << v.upper << "]");
+    RadialDistribution& d = Distribution(p, v.quantity);
+    std::vector<double> vals = d.values();
+    for (int k = 0; k < static_cast<int>(vals.size()); ++k) {
+      if (v.index != -1 && v.index != k) continue;
+      vals[k] = v.mode == DesignVariable::Mode::kOffset ? vals[k] + x[i] : vals[k] * x[i];
+    }
+    d.set_values(std::move(vals));
+  }
+  p.Validate();
+  return p;
+}
+
+}  // namespace hf

@@ -1,0 +1,103 @@
+#include "parametrization/meshing/mesh_options.hpp"
+
+#include <cmath>
+
+#include "parametrization/core/error.hpp"
+#include "parametrization/geometry/types.hpp"
+
+namespace hf {
+
+Spacing ParseSpacing(const std::string& n, const std::string& key) {
+  if (n == "uniform") return Spacing::kUniform;
+  if (n == "cosine") return Spacing::kCosine;
+  if (n == "half_cosine_tip") return Spacing::kHalfCosineTip;
+  if (n == "half_cosine_root") return Spacing::kHalfCosineRoot;
+  throw InputError(key, "unknown spacing '" + n +
+                            "'; allowed: uniform, cosine, half_cosine_tip, half_cosine_root");
+}
+
+std::string ToString(Spacing s) {
+  switch (s) {
+    case Spacing::kUniform: return "uniform";
+    case Spacing::kCosine: return "cosine";
+    case Spacing::kHalfCosineTip: return "half_cosine_tip";
+    case Spacing::kHalfCosineRoot: return "half_cosine_root";
+  }
+  return "?";
+}
+
+double SpacingParameter(Spacing s, double t) {
+  switch (s) {
+    case Spacing::kUniform: return t;
+    case Spacing::kCosine: return 0.5 * (1.0 - std::cos(kPi * t));
+    case Spacing::kHalfCosineTip: return std::sin(0.5 * kPi * t);
+    case Spacing::kHalfCosineRoot: return 1.0 - std::cos(0.5 * kPi * t);
+  }
+  return t;
+}
+
+FeElement ParseFeElement(const std::string& n, const std::string& key) {
+  if (n == "hex20r") return FeElement::kHex20R;
+  if (n == "hex20") return FeElement::kHex20;
+  if (n == "hex8") return FeElement::kHex8;
+  if (n == "hex8i") return FeElement::kHex8I;
+  throw InputError(key, "unknown element '" + n + "'; allowed: hex20r, hex20, hex8, hex8i");
+}
+
+std::string ToString(FeElement e) {
+  switch (e) {
+    case FeElement::kHex20R: return "hex20r";
+    case FeElement::kHex20: return "hex20";
+    case FeElement::kHex8: return "hex8";
+    case FeElement::kHex8I: return "hex8i";
+  }
+  return "?";
+}
+
+void MeshOptions::Validate() const {
+  HF_INPUT_CHECK(chordwise_panels % 2 == 0, "mesh.chordwise_panels",
+                 "chordwise_panels = " << chordwise_panels
+                                       << " must be even (NC/2 panels on each side of the section)");
+  HF_INPUT_CHECK(chordwise_panels >= 4 && chordwise_panels <= 400, "mesh.chordwise_panels",
+                 "chordwise_panels = " << chordwise_panels << " is outside the allowed range [4, 400]");
+  HF_INPUT_CHECK(spanwise_panels >= 1 && spanwise_panels <= 200, "mesh.spanwise_panels",
+                 "spanwise_panels = " << spanwise_panels << " is outside the allowed range [1, 200]");
+  HF_INPUT_CHECK(fe_layers >= 1 && fe_layers <= 8, "mesh.fe.layers",
+                 "layers = " << fe_layers << " is outside the allowed range [1, 8]");
+  // C3D20R meshes one element wide in two directions have zero-energy modes (FORMULATION 5.2):
+  // with one layer through the thickness we need >= 2 elements chordwise and spanwise.
+  if (fe_element == FeElement::kHex20R && fe_layers == 1) {
+    HF_INPUT_CHECK(spanwise_panels >= 2, "mesh.spanwise_panels",
+                   "a one-layer hex20r (reduced integration) mesh needs at least 2 elements spanwise, got "
+                       << spanwise_panels << " (one element wide in two directions has spurious zero-energy modes)");
+    HF_INPUT_CHECK(chordwise_panels / 2 >= 2, "mesh.chordwise_panels",
+                   "a one-layer hex20r mesh needs at least 2 elements chordwise (chordwise_panels >= 4)");
+  }
+  HF_INPUT_CHECK(wake.revolutions > 0 && wake.revolutions <= 20, "mesh.wake.revolutions",
+                 "revolutions = " << wake.revolutions << " is outside the allowed range (0, 20]");
+  HF_INPUT_CHECK(wake.panel_angle_deg >= 0.5 && wake.panel_angle_deg <= 30, "mesh.wake.panel_angle_deg",
+                 "panel_angle_deg = " << wake.panel_angle_deg << " is outside the allowed range [0.5, 30]");
+  HF_INPUT_CHECK(wake.revolutions * 360.0 >= wake.panel_angle_deg, "mesh.wake.revolutions",
+                 "the wake (" << wake.revolutions * 360.0 << " deg) is shorter than one panel ("
+                              << wake.panel_angle_deg << " deg)");
+  HF_INPUT_CHECK(wake.pitch == "geometric" || wake.pitch == "constant", "mesh.wake.pitch",
+                 "unknown wake pitch '" << wake.pitch << "'; allowed: geometric, constant");
+  HF_INPUT_CHECK(wake.pitch != "constant" || wake.pitch_over_D > 0, "mesh.wake.pitch_over_D",
+                 "pitch_over_D = " << wake.pitch_over_D << " must be > 0");
+  if (hub.enabled) {
+    HF_INPUT_CHECK(hub.upstream_over_D > 0 && hub.downstream_over_D > 0, "mesh.hub.upstream_over_D",
+                   "hub lengths must be > 0");
+    HF_INPUT_CHECK(hub.nose_over_D > 0 && hub.nose_over_D <= hub.upstream_over_D &&
+                       hub.nose_over_D <= hub.downstream_over_D,
+                   "mesh.hub.nose_over_D",
+                   "nose_over_D = " << hub.nose_over_D << " must lie in (0, min(upstream, downstream) length]");
+    HF_INPUT_CHECK(hub.circumferential_panels >= 2 && hub.circumferential_panels <= 100,
+                   "mesh.hub.circumferential_panels", "circumferential_panels must lie in [2, 100]");
+    HF_INPUT_CHECK(hub.upstream_panels >= 2 && hub.upstream_panels <= 100, "mesh.hub.upstream_panels",
+                   "upstream_panels must lie in [2, 100]");
+    HF_INPUT_CHECK(hub.downstream_panels >= 2 && hub.downstream_panels <= 100, "mesh.hub.downstream_panels",
+                   "downstream_panels must lie in [2, 100]");
+  }
+}
+
+}  // namespace hf

@@ -1,0 +1,54 @@
+/// \file mesh_options.hpp
+/// \brief Options shared by the panel (BEM) and solid (FEM) meshers.
+#pragma once
+
+#include <string>
+
+namespace hf {
+
+enum class Spacing { kUniform, kCosine, kHalfCosineTip, kHalfCosineRoot };
+Spacing ParseSpacing(const std::string& name, const std::string& key);
+std::string ToString(Spacing s);
+/// Parameter of grid line i of n on [0, 1]. kCosine: 0.5 (1 - cos(pi t)); kHalfCosineTip:
+/// sin(pi t / 2) (clusters at 1, the tip); kHalfCosineRoot: 1 - cos(pi t / 2). t = i / n may be a
+/// half-integer fraction (mid-edge nodes sit at the parametric mid-point).
+double SpacingParameter(Spacing s, double t);
+
+enum class FeElement { kHex20R, kHex20, kHex8, kHex8I };
+FeElement ParseFeElement(const std::string& name, const std::string& key);
+std::string ToString(FeElement e);
+
+struct WakeOptions {
+  bool enabled = true;           ///< propellers with a sharp TE only
+  double revolutions = 3.0;      ///< wake length [rev], (0, 20]
+  double panel_angle_deg = 6.0;  ///< angular length of one wake panel [deg], [0.5, 30]
+  /// "geometric": the local blade pitch P(r); "constant": pitch_over_D at every radius.
+  std::string pitch = "geometric";
+  double pitch_over_D = 1.0;     ///< used when pitch == "constant"
+};
+
+struct HubOptions {
+  bool enabled = false;
+  double upstream_over_D = 0.3;    ///< hub length upstream of the blade LE [D]
+  double downstream_over_D = 0.3;  ///< hub length downstream of the blade TE [D]
+  double nose_over_D = 0.1;        ///< axial length of each elliptic end closure [D]
+  int circumferential_panels = 8;  ///< between two blades
+  int upstream_panels = 8;
+  int downstream_panels = 8;
+};
+
+struct MeshOptions {
+  int chordwise_panels = 40;       ///< NC: panels around a section (NC/2 per side), even, >= 4
+  int spanwise_panels = 20;        ///< MR: spanwise strips, >= 2
+  Spacing chordwise_spacing = Spacing::kCosine;
+  Spacing spanwise_spacing = Spacing::kUniform;
+  bool root_cap = true;            ///< close the root section with panels (no hub)
+  WakeOptions wake;
+  HubOptions hub;
+  FeElement fe_element = FeElement::kHex20R;
+  int fe_layers = 1;               ///< elements through the thickness, [1, 8]
+  /// Throws hf::InputError (key "mesh.<field>") on a bad value.
+  void Validate() const;
+};
+
+}  // namespace hf

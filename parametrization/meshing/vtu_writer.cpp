@@ -1,0 +1,144 @@
+#include "parametrization/meshing/vtu_writer.hpp"
+
+#include <iomanip>
+#include <ostream>
+
+#include "parametrization/core/atomic_file.hpp"
+#include "parametrization/core/error.hpp"
+
+namespace hf {
+
+namespace {
+
+void WriteDataArray(std::ostream& os, const std::string& name, int comps, const std::vector<double>& v) {
+  os << "        <DataArray type=\"Float64\" Name=\"" << name << "\" NumberOfComponents=\"" << comps
+     << "\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < v.size(); ++i) os << v[i] << ((i + 1) % 9 == 0 ? "\n" : " ");
+  os << "\n        </DataArray>\n";
+}
+
+void WriteIntArray(std::ostream& os, const std::string& name, const std::vector<long>& v) {
+  os << "        <DataArray type=\"Int64\" Name=\"" << name << "\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < v.size(); ++i) os << v[i] << ((i + 1) % 20 == 0 ? "\n" : " ");
+  os << "\n        </DataArray>\n";
+}
+
+void WriteFields(std::ostream& os, const VtuFields& f, std::size_t count, const char* what) {
+  for (const auto& [name, field] : f) {
+    HF_VERIFY(field.values.size() == count * field.components,
+              "VTU " << what << " field '" << name << "' has " << field.values.size() << " values, expected "
+                     << count * field.components);
+    WriteDataArray(os, name, field.components, field.values);
+  }
+}
+
+struct Grid {
+  const std::vector<Vec3>* points;
+  std::vector<std::vector<int>> cells;
+  std::vector<int> types;
+};
+
+void WriteGrid(std::ostream& os, const Grid& g, const VtuFields& point_fields, const VtuFields& cell_fields) {
+  os << std::setprecision(15);
+  os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+        "header_type=\"UInt64\">\n  <UnstructuredGrid>\n";
+  os << "    <Piece NumberOfPoints=\"" << g.points->size() << "\" NumberOfCells=\"" << g.cells.size() << "\">\n";
+  os << "      <Points>\n";
+  std::vector<double> xyz;
+  xyz.reserve(3 * g.points->size());
+  for (const Vec3& p : *g.points) xyz.insert(xyz.end(), {p[0], p[1], p[2]});
+  WriteDataArray(os, "Points", 3, xyz);
+  os << "      </Points>\n      <Cells>\n";
+  std::vector<long> conn, offsets, types;
+  long off = 0;
+  for (std::size_t c = 0; c < g.cells.size(); ++c) {
+    for (int v : g.cells[c]) conn.push_back(v);
+    off += static_cast<long>(g.cells[c].size());
+    offsets.push_back(off);
+    types.push_back(g.types[c]);
+  }
+  WriteIntArray(os, "connectivity", conn);
+  WriteIntArray(os, "offsets", offsets);
+  os << "        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+  for (long t : types) os << t << " ";
+  os << "\n        </DataArray>\n      </Cells>\n";
+  os << "      <PointData>\n";
+  WriteFields(os, point_fields, g.points->size(), "point");
+  os << "      </PointData>\n      <CellData>\n";
+  WriteFields(os, cell_fields, g.cells.size(), "cell");
+  os << "      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+}
+
+}  // namespace
+
+void WritePanelMeshVtu(const std::filesystem::path& path, const PanelMesh& mesh, const VtuFields& point_fields,
+                       const VtuFields& cell_fields) {
+  Grid g;
+  g.points = &mesh.nodes;
+  VtuFields cells = cell_fields;
+  auto& kind = cells["kind"];
+  auto& side = cells["side"];
+  auto& blade = cells["blade"];
+  auto& strip = cells["strip"];
+  auto& chord = cells["chord_index"];
+  auto& area = cells["area"];
+  auto& normal = cells["normal"];
+  normal.components = 3;
+  for (const auto& p : mesh.panels) {
+    g.cells.push_back({p.nodes[0], p.nodes[1], p.nodes[2], p.nodes[3]});
+    g.types.push_back(9);  // VTK_QUAD
+    kind.values.push_back(static_cast<int>(p.kind));
+    side.values.push_back(static_cast<int>(p.side));
+    blade.values.push_back(p.blade);
+    strip.values.push_back(p.strip);
+    chord.values.push_back(p.chord_index);
+    area.values.push_back(p.area);
+    normal.values.insert(normal.values.end(), {p.normal[0], p.normal[1], p.normal[2]});
+  }
+  WriteFileAtomically(path, [&](std::ostream& os) { WriteGrid(os, g, point_fields, cells); });
+}
+
+void WriteSolidMeshVtu(const std::filesystem::path& path, const SolidMesh& mesh, const VtuFields& point_fields,
+                       const VtuFields& cell_fields) {
+  Grid g;
+  g.points = &mesh.nodes;
+  VtuFields cells = cell_fields;
+  auto& type = cells["element_type"];
+  auto& strip = cells["strip"];
+  auto& chord = cells["chord_index"];
+  auto& layer = cells["layer"];
+  for (const auto& e : mesh.elements) {
+    // ABAQUS and VTK share the corner and mid-edge order of the quadratic hexahedron and wedge;
+    // VTK's wedge expects the first triangle ordered clockwise seen from the second, the reverse
+    // of ABAQUS, so the triangle nodes are swapped (1 <-> 2 and their mid-edges).
+    std::vector<int> c = e.nodes;
+    int vtk = 0;
+    switch (e.type) {
+      case ElementType::kHex20: vtk = 25; break;
+      case ElementType::kHex8: vtk = 12; break;
+      case ElementType::kWedge6:
+        vtk = 13;
+        c = {e.nodes[0], e.nodes[2], e.nodes[1], e.nodes[3], e.nodes[5], e.nodes[4]};
+        break;
+      case ElementType::kWedge15: {
+        vtk = 26;
+        const auto& n = e.nodes;
+        // corners 1 3 2 / 4 6 5; edges (1-3) (3-2) (2-1) / (4-6) (6-5) (5-4); verticals 1-4, 3-6, 2-5
+        c = {n[0], n[2], n[1], n[3], n[5], n[4], n[8], n[7], n[6], n[11], n[10], n[9], n[12], n[14], n[13]};
+        break;
+      }
+    }
+    g.cells.push_back(c);
+    g.types.push_back(vtk);
+    type.values.push_back(static_cast<int>(e.type));
+    strip.values.push_back(e.strip);
+    chord.values.push_back(e.chord_index);
+    layer.values.push_back(e.layer);
+  }
+  VtuFields points = point_fields;
+  auto& bem = points["bem_node"];
+  for (int v = 0; v < static_cast<int>(mesh.nodes.size()); ++v) bem.values.push_back(v < mesh.bem_nodes ? v : -1);
+  WriteFileAtomically(path, [&](std::ostream& os) { WriteGrid(os, g, points, cells); });
+}
+
+}  // namespace hf

@@ -1,0 +1,40 @@
+# Test suite. One GoogleTest executable per folder; ctest labels:
+#   unit          fast checks of one function or class
+#   verification  comparisons with exact or published references (may take seconds)
+#   long          slow verification cases (still run by CI, listed apart)
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(hf_test_support STATIC support/test_util.cpp support/blade_fixtures.cpp)
+target_link_libraries(hf_test_support PUBLIC hf_param GTest::gtest)
+target_include_directories(hf_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(hf_test_support PUBLIC
+  HF_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  HF_CASES_DIR="${PROJECT_SOURCE_DIR}/studies/cases"
+  HF_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+
+# hf_add_test_folder(<name> <folder> <libs...> LABEL <label>)
+function(hf_add_test_folder name folder)
+  cmake_parse_arguments(ARG "" "LABEL" "LIBS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(${name} ${srcs})
+  target_link_libraries(${name} PRIVATE hf_test_support ${ARG_LIBS} GTest::gtest_main)
+  hf_set_warnings(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+hf_add_test_folder(param_tests unit/parametrization LIBS hf_param LABEL unit)
+if(TARGET hf_config)
+  hf_add_test_folder(studies_tests unit/studies LIBS hf_config LABEL unit)
+endif()
+if(TARGET hf_fem)
+  hf_add_test_folder(fem_tests unit/fem LIBS hf_fem LABEL unit)
+  hf_add_test_folder(fem_verification_tests verification/fem LIBS hf_fem LABEL verification)
+endif()
+
+if(HF_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

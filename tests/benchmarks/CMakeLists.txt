@@ -1,0 +1,15 @@
+# Google Benchmark programs (not tests): run in Release, e.g.
+#   build/tests/benchmarks/bench_mesh --benchmark_min_time=0.5
+find_package(benchmark REQUIRED)
+add_executable(bench_mesh bench_mesh.cpp)
+target_link_libraries(bench_mesh PRIVATE hf_test_support hf_param benchmark::benchmark)
+hf_set_warnings(bench_mesh)
+if(TARGET hf_fem)
+  file(GLOB fem_bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_fem*.cpp)
+  foreach(src ${fem_bench_srcs})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE hf_test_support hf_fem benchmark::benchmark)
+    hf_set_warnings(${name})
+  endforeach()
+endif()

@@ -1,0 +1,30 @@
+/// \file test_util.hpp
+/// \brief Helpers shared by the tests: data paths, relative errors, CSV reading.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace hf::test {
+
+/// Path of a file in ../shared/data (the validation data beside the project root).
+std::filesystem::path SharedData(const std::string& relative);
+/// Path of a shipped case in studies/cases.
+std::filesystem::path CaseFile(const std::string& name);
+/// Path of a fixture in tests/data.
+std::filesystem::path TestData(const std::string& name);
+
+/// |a - b| / max(|b|, tiny).
+double RelErr(double a, double b);
+
+/// A CSV table: '#' comment lines skipped, first non-comment line = header.
+struct CsvTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  int Column(const std::string& name) const;     ///< -1 if absent
+  std::vector<double> Numbers(const std::string& column) const;  ///< empty cells skipped as NaN
+};
+CsvTable ReadCsv(const std::filesystem::path& path);
+
+}  // namespace hf::test
