@@ -108,25 +108,17 @@ void WriteSolidMeshVtu(const std::filesystem::path& path, const SolidMesh& mesh,
   auto& chord = cells["chord_index"];
   auto& layer = cells["layer"];
   for (const auto& e : mesh.elements) {
-    // ABAQUS and VTK share the corner and mid-edge order of the quadratic hexahedron and wedge;
-    // VTK's wedge expects the first triangle ordered clockwise seen from the second, the reverse
-    // of ABAQUS, so the triangle nodes are swapped (1 <-> 2 and their mid-edges).
-    std::vector<int> c = e.nodes;
+    // ABAQUS and VTK share the corner and mid-edge order of the quadratic hexahedron and wedge
+    // (VTK's wedge parametric coordinates put (0,1,2) at z = 0 and (3,4,5) at z = 1, so the first
+    // triangle's right-hand normal points towards the second, as in ABAQUS; the VTK class
+    // documentation says the opposite, a known documentation error: Kitware/vtk-examples PR 9).
+    const std::vector<int>& c = e.nodes;
     int vtk = 0;
     switch (e.type) {
       case ElementType::kHex20: vtk = 25; break;
       case ElementType::kHex8: vtk = 12; break;
-      case ElementType::kWedge6:
-        vtk = 13;
-        c = {e.nodes[0], e.nodes[2], e.nodes[1], e.nodes[3], e.nodes[5], e.nodes[4]};
-        break;
-      case ElementType::kWedge15: {
-        vtk = 26;
-        const auto& n = e.nodes;
-        // corners 1 3 2 / 4 6 5; edges (1-3) (3-2) (2-1) / (4-6) (6-5) (5-4); verticals 1-4, 3-6, 2-5
-        c = {n[0], n[2], n[1], n[3], n[5], n[4], n[8], n[7], n[6], n[11], n[10], n[9], n[12], n[14], n[13]};
-        break;
-      }
+      case ElementType::kWedge6: vtk = 13; break;
+      case ElementType::kWedge15: vtk = 26; break;
     }
     g.cells.push_back(c);
     g.types.push_back(vtk);

@@ -1,0 +1,59 @@
+// VTU output (parametrization/meshing/vtu_writer.hpp): well-formed, counts and tags.
+#include "parametrization/meshing/vtu_writer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "parametrization/core/error.hpp"
+#include "tests/support/blade_fixtures.hpp"
+
+namespace hf {
+namespace {
+
+std::string Slurp(const std::filesystem::path& p) {
+  std::ifstream is(p);
+  std::stringstream ss;
+  ss << is.rdbuf();
+  return ss.str();
+}
+
+TEST(Vtu, PanelAndSolidFilesCarryCountsTagsAndFields) {
+  const PropellerSurface s(test::Dtmb4119());
+  MeshOptions o;
+  o.chordwise_panels = 12;
+  o.spanwise_panels = 4;
+  o.wake.revolutions = 0.5;
+  const PanelMesh pm = BuildPanelMesh(s, o);
+  const SolidMesh sm = BuildSolidMesh(s, pm, o);
+  const auto dir = std::filesystem::temp_directory_path() / "hf_vtu_test";
+  std::filesystem::remove_all(dir);
+  VtuFields f;
+  f["cp"].values.assign(pm.panels.size(), 0.5);
+  WritePanelMeshVtu(dir / "panels.vtu", pm, {}, f);
+  WriteSolidMeshVtu(dir / "solid.vtu", sm);
+  const std::string a = Slurp(dir / "panels.vtu"), b = Slurp(dir / "solid.vtu");
+  EXPECT_NE(a.find("NumberOfPoints=\"" + std::to_string(pm.nodes.size()) + "\" NumberOfCells=\"" +
+                   std::to_string(pm.panels.size()) + "\""), std::string::npos);
+  for (const char* tag : {"Name=\"kind\"", "Name=\"side\"", "Name=\"strip\"", "Name=\"blade\"", "Name=\"cp\"", "Name=\"normal\" NumberOfComponents=\"3\""})
+    EXPECT_NE(a.find(tag), std::string::npos) << tag;
+  EXPECT_NE(b.find("NumberOfCells=\"" + std::to_string(sm.elements.size()) + "\""), std::string::npos);
+  EXPECT_NE(b.find("Name=\"element_type\""), std::string::npos);
+  EXPECT_NE(b.find("Name=\"bem_node\""), std::string::npos);
+  EXPECT_EQ(a.substr(a.size() - 11), "</VTKFile>\n");
+  EXPECT_EQ(b.substr(b.size() - 11), "</VTKFile>\n");
+  // a field of the wrong size is refused and the old file is left untouched (atomic write)
+  VtuFields bad;
+  bad["cp"].values.assign(3, 0.0);
+  EXPECT_THROW(WritePanelMeshVtu(dir / "panels.vtu", pm, {}, bad), Error);
+  EXPECT_EQ(Slurp(dir / "panels.vtu"), a);
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 2u);  // no temporary left behind
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace hf
