@@ -54,8 +54,12 @@ TEST(PanelMesh, Dtmb4119CountsAndClosedBlade) {
   // Back panels point upstream-ish (-x) at mid-span, face panels downstream (+x).
   for (const auto& p : m.panels) {
     if (p.kind != PanelKind::kBlade || p.blade != 0 || p.strip != 10) continue;
-    if (p.side == PanelSide::kBack && p.chord_index == 30) EXPECT_LT(p.normal[0], -0.5);
-    if (p.side == PanelSide::kFace && p.chord_index == 10) EXPECT_GT(p.normal[0], 0.5);
+    if (p.side == PanelSide::kBack && p.chord_index == 30) {
+      EXPECT_LT(p.normal[0], -0.5);
+    }
+    if (p.side == PanelSide::kFace && p.chord_index == 10) {
+      EXPECT_GT(p.normal[0], 0.5);
+    }
   }
 }
 
@@ -118,7 +122,9 @@ TEST(PanelMesh, PropellerWithHubIsClosed) {
   EXPECT_GT(m.EnclosedVolume(ids), 0.5 * kPi * rh * rh * len);
   for (int p : m.PanelsOfKind(PanelKind::kHub)) {
     const Panel& q = m.panels[p];
-    if (q.area > 0) EXPECT_GE(q.normal.dot(Vec3(0, q.centroid[1], q.centroid[2])), 0.0);
+    if (q.area > 0) {
+      EXPECT_GE(q.normal.dot(Vec3(0, q.centroid[1], q.centroid[2])), 0.0);
+    }
   }
 }
 

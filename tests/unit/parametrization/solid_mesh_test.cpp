@@ -118,7 +118,9 @@ TEST(SolidMesh, VolumeAgreesWithPanelMeshAndConverges) {
     const SolidMesh sm = BuildSolidMesh(s, pm, o);
     vp.push_back(pm.BladeVolume(0));
     vs.push_back(SolidVolume(sm));
-    if (k >= 3) EXPECT_LT(std::abs(vp.back() / vs.back() - 1), 5e-3) << "grid " << 20 * k << "x" << 10 * k;
+    if (k >= 3) {
+      EXPECT_LT(std::abs(vp.back() / vs.back() - 1), 5e-3) << "grid " << 20 * k << "x" << 10 * k;
+    }
     EXPECT_LT(vp.back(), vs.back());
     // the closed-surface (1/3 x.n, caps included) volume is positive and within 1.5 %
     EXPECT_NEAR(pm.EnclosedVolume(ClosedKeyBlade(pm)) / vs.back(), 1.0, 1.5e-2);
