@@ -1,4 +1,6 @@
-# solver/: hf_fem (structure), later hf_bem (fluid) and hf_fsi (coupling). Depends on hf_param.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fem/CMakeLists.txt)
-  add_subdirectory(fem)
-endif()
+# solver/: hf_fem (structure), hf_bem (fluid), later hf_fsi (coupling). Each depends on hf_param.
+foreach(module fem bem)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()

@@ -35,6 +35,11 @@ if(TARGET hf_fem)
   hf_add_test_folder(fem_verification_tests verification/fem LIBS hf_fem LABEL verification)
 endif()
 
+if(TARGET hf_bem)
+  hf_add_test_folder(bem_tests unit/bem LIBS hf_bem LABEL unit)
+  hf_add_test_folder(bem_verification_tests verification/bem LIBS hf_bem LABEL verification)
+endif()
+
 if(HF_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
