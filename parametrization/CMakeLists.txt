@@ -12,6 +12,7 @@ add_library(hf_param
   meshing/panel_mesher.cpp
   meshing/solid_mesher.cpp
   meshing/vtu_writer.cpp
+  meshing/calculix_writer.cpp
 )
 add_library(hf::param ALIAS hf_param)
 target_include_directories(hf_param PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
