@@ -80,8 +80,20 @@ void MeshOptions::Validate() const {
   HF_INPUT_CHECK(wake.revolutions * 360.0 >= wake.panel_angle_deg, "mesh.wake.revolutions",
                  "the wake (" << wake.revolutions * 360.0 << " deg) is shorter than one panel ("
                               << wake.panel_angle_deg << " deg)");
-  HF_INPUT_CHECK(wake.pitch == "geometric" || wake.pitch == "constant", "mesh.wake.pitch",
-                 "unknown wake pitch '" << wake.pitch << "'; allowed: geometric, constant");
+  HF_INPUT_CHECK(wake.pitch == "geometric" || wake.pitch == "constant" || wake.pitch == "table", "mesh.wake.pitch",
+                 "unknown wake pitch '" << wake.pitch << "'; allowed: geometric, constant, table");
+  if (wake.pitch == "table") {
+    HF_INPUT_CHECK(wake.table_r_over_R.size() >= 2 && wake.table_r_over_R.size() == wake.table_pitch_over_D.size(),
+                   "mesh.wake.table_pitch_over_D",
+                   "the wake pitch table needs >= 2 entries and as many pitches ("
+                       << wake.table_pitch_over_D.size() << ") as radii (" << wake.table_r_over_R.size() << ")");
+    for (std::size_t i = 0; i < wake.table_r_over_R.size(); ++i) {
+      HF_INPUT_CHECK(i == 0 || wake.table_r_over_R[i] > wake.table_r_over_R[i - 1],
+                     "mesh.wake.table_r_over_R[" + std::to_string(i) + "]", "wake table r/R must increase strictly");
+      HF_INPUT_CHECK(wake.table_pitch_over_D[i] > 0, "mesh.wake.table_pitch_over_D[" + std::to_string(i) + "]",
+                     "wake pitch P_w/D = " << wake.table_pitch_over_D[i] << " must be > 0");
+    }
+  }
   HF_INPUT_CHECK(wake.pitch != "constant" || wake.pitch_over_D > 0, "mesh.wake.pitch_over_D",
                  "pitch_over_D = " << wake.pitch_over_D << " must be > 0");
   if (hub.enabled) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace hf {
 
@@ -22,9 +23,12 @@ struct WakeOptions {
   bool enabled = true;           ///< propellers with a sharp TE only
   double revolutions = 3.0;      ///< wake length [rev], (0, 20]
   double panel_angle_deg = 6.0;  ///< angular length of one wake panel [deg], [0.5, 30]
-  /// "geometric": the local blade pitch P(r); "constant": pitch_over_D at every radius.
+  /// "geometric": the local blade pitch P(r); "constant": pitch_over_D at every radius;
+  /// "table": P_w/D interpolated (not-a-knot cubic) in table_pitch_over_D over table_r_over_R.
   std::string pitch = "geometric";
   double pitch_over_D = 1.0;     ///< used when pitch == "constant"
+  std::vector<double> table_r_over_R;      ///< used when pitch == "table"
+  std::vector<double> table_pitch_over_D;  ///< used when pitch == "table"
 };
 
 struct HubOptions {

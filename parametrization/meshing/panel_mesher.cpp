@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "parametrization/core/error.hpp"
+#include "parametrization/geometry/interpolation.hpp"
 #include "parametrization/meshing/panel_mesh.hpp"
 
 namespace hf {
@@ -279,6 +280,9 @@ PanelMesh BuildPanelMesh(const BladeSurface& surface, const MeshOptions& o) {
     const int nw = std::max(1, static_cast<int>(std::lround(o.wake.revolutions * 360.0 / o.wake.panel_angle_deg)));
     const double dpsi = o.wake.panel_angle_deg * kDegToRad;
     m.wake_panels_per_strip = nw;
+    const CubicSpline wake_table = o.wake.pitch == "table"
+                                       ? CubicSpline(o.wake.table_r_over_R, o.wake.table_pitch_over_D)
+                                       : CubicSpline({0.0, 1.0}, {1.0, 1.0});
     for (int b = 0; b < z; ++b) {
       // wake node (a, j): a = 0 is the TE node itself
       std::vector<std::vector<int>> w(mr + 1, std::vector<int>(nw + 1));
@@ -286,8 +290,10 @@ PanelMesh BuildPanelMesh(const BladeSurface& surface, const MeshOptions& o) {
         const int te_node = m.BladeNode(0, j, b);
         const Vec3 p = m.nodes[te_node];
         const double r = Radius(p), th = Angle(p);
-        const double pw = o.wake.pitch == "constant" ? o.wake.pitch_over_D * d
-                                                      : prop->params().pitch(prop->RadiusRatio(m.eta[j])) * d;
+        const double rr = prop->RadiusRatio(m.eta[j]);
+        double pw = prop->params().pitch(rr) * d;  // geometric
+        if (o.wake.pitch == "constant") pw = o.wake.pitch_over_D * d;
+        if (o.wake.pitch == "table") pw = wake_table.Value(rr) * d;
         w[j][0] = te_node;
         for (int a = 1; a <= nw; ++a) {
           const double psi = a * dpsi;

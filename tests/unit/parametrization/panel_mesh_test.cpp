@@ -103,6 +103,14 @@ TEST(PanelMesh, WakeFollowsThePitchHelix) {
   const Panel& w1 = m.panels[wake[3 * 72 + 1]];
   EXPECT_GT(std::atan2(m.nodes[w1.nodes[1]][2], m.nodes[w1.nodes[1]][1]), std::atan2(a[2], a[1]));
   EXPECT_LT(first.normal[0], 0.0);  // + side (back) upstream
+  // a per-radius wake pitch table: strip 3's wake advances P_w(r) per revolution
+  o.wake.pitch = "table";
+  o.wake.table_r_over_R = {0.2, 0.6, 1.0};
+  o.wake.table_pitch_over_D = {0.9, 1.0, 1.1};  // linear in r/R, reproduced by the spline
+  const PanelMesh mt = BuildPanelMesh(s, o);
+  const auto wt = mt.PanelsOfKind(PanelKind::kWake);
+  const Vec3 at = mt.nodes[mt.panels[wt[3 * 72]].nodes[0]], bt = mt.nodes[mt.panels[wt[3 * 72 + 35]].nodes[1]];
+  EXPECT_NEAR(bt[0] - at[0], (0.9 + 0.25 * (rr - 0.2)) * 0.3048, 1e-12);
 }
 
 TEST(PanelMesh, PropellerWithHubIsClosed) {

@@ -1,0 +1,68 @@
+#!/usr/bin/python3
+"""Campbell diagram from a hydroflex campbell.csv.
+
+Input CSV (written by `hydroflex run` with analysis: campbell): a header line
+    rpm,mode_1_hz,mode_2_hz,...[,wet_mode_1_hz,...]
+then one row per shaft speed. Lines of the excitation orders are drawn from the blade count:
+shaft orders f = k n (what one blade sees in a non-uniform wake) and blade-rate orders f = k Z n,
+with the frequency-separation margin band +/- margin around each line.
+
+Usage: campbell.py CSV --blades Z --out PNG [--orders 6] [--margin 0.1] [--title TEXT]
+"""
+import argparse
+import csv
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("csv")
+    ap.add_argument("--blades", type=int, required=True)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--orders", type=int, default=6, help="highest shaft order k drawn")
+    ap.add_argument("--margin", type=float, default=0.10, help="relative margin band around each order")
+    ap.add_argument("--title", default="Campbell diagram")
+    a = ap.parse_args()
+
+    with open(a.csv, newline="") as f:
+        rows = [r for r in csv.reader(f) if r and not r[0].startswith("#")]
+    header, data = rows[0], [[float(v) for v in r] for r in rows[1:]]
+    if not data:
+        print(f"campbell.py: {a.csv} has no data rows", file=sys.stderr)
+        return 1
+    rpm = [r[0] for r in data]
+    n_hz = [v / 60.0 for v in rpm]
+    fig, ax = plt.subplots(figsize=(8, 6))
+    fmax = max(max(r[1:]) for r in data) * 1.1
+    for k in range(1, a.orders + 1):
+        blade_rate = k % a.blades == 0
+        f = [k * n for n in n_hz]
+        ax.plot(rpm, f, color="tab:red" if blade_rate else "0.6", lw=1.2 if blade_rate else 0.8,
+                ls="-" if blade_rate else "--")
+        ax.fill_between(rpm, [v * (1 - a.margin) for v in f], [v * (1 + a.margin) for v in f],
+                        color="tab:red" if blade_rate else "0.8", alpha=0.12, lw=0)
+        if f[-1] < fmax:
+            ax.annotate(f"{k}n" if not blade_rate else f"{k // a.blades}Zn", (rpm[-1], f[-1]), fontsize=8)
+    for c in range(1, len(header)):
+        wet = header[c].startswith("wet")
+        ax.plot(rpm, [r[c] for r in data], marker="o", ms=3, lw=1.5, ls="-" if not wet else ":",
+                label=header[c].replace("_hz", "").replace("_", " "))
+    ax.set_xlabel("shaft speed [rpm]")
+    ax.set_ylabel("frequency [Hz]")
+    ax.set_ylim(0, fmax)
+    ax.set_xlim(min(rpm), max(rpm))
+    ax.set_title(a.title)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, ncol=2)
+    fig.tight_layout()
+    fig.savefig(a.out, dpi=120)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
