@@ -1,0 +1,320 @@
+#include "studies/app/commands.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <iomanip>
+#include <sstream>
+
+#include "hf/config.hpp"
+#include "parametrization/core/atomic_file.hpp"
+#include "parametrization/core/error.hpp"
+#include "parametrization/meshing/vtu_writer.hpp"
+#include "studies/config/enum_names.hpp"
+#include "studies/config/load.hpp"
+#include "studies/config/schema.hpp"
+
+namespace hf {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+std::string Sci(double v, int digits = 4) {
+  std::ostringstream os;
+  os << std::setprecision(digits) << v;
+  return os.str();
+}
+
+/// The sections of the mesh's spanwise node rows, as a CSV table.
+std::string SectionsCsv(const RunConfig& config, const CaseMeshes& m) {
+  std::ostringstream os;
+  const auto n = [](double v) { return FormatNumber(v); };
+  os << "# hydroflex " << HF_VERSION << ": blade sections at the " << m.panels.eta.size()
+     << " spanwise node rows of the mesh, case " << config.name << "\n";
+  if (config.geometry_kind == GeometryKind::kPropeller) {
+    const auto& surface = static_cast<const PropellerSurface&>(*m.surface);
+    const PropellerParams& p = surface.params();
+    os << "# r_R = r/R; chord_m = c; pitch_angle_deg = atan(P / (2 pi r)); t0_m = max thickness;"
+          " f0_m = max camber\n";
+    os << "row,eta,r_R,r_m,chord_m,pitch_angle_deg,t0_m,f0_m\n";
+    for (std::size_t j = 0; j < m.panels.eta.size(); ++j) {
+      const double eta = m.panels.eta[j];
+      const double rr = surface.RadiusRatio(eta);
+      const double c = surface.Chord(eta);
+      const double t0 = p.thickness(rr) * (p.thickness_over_diameter ? p.diameter : c);
+      os << j << ',' << n(eta) << ',' << n(rr) << ',' << n(rr * p.radius()) << ',' << n(c) << ','
+         << n(surface.PitchAngle(rr) / kDegToRad) << ',' << n(t0) << ',' << n(p.camber(rr) * c) << '\n';
+    }
+  } else {
+    const auto& surface = static_cast<const FoilSurface&>(*m.surface);
+    const FoilParams& p = surface.params();
+    os << "# y_m = distance from the clamped root; twist_deg = pre-twist of the section; t0_m = max thickness;"
+          " f0_m = max camber\n";
+    os << "row,eta,y_m,chord_m,twist_deg,t0_m,f0_m\n";
+    for (std::size_t j = 0; j < m.panels.eta.size(); ++j) {
+      const double eta = m.panels.eta[j];
+      const double y = surface.SpanCoordinate(eta);
+      const double c = surface.Chord(eta);
+      const double t0 = p.thickness > 0 ? p.thickness : p.thickness_over_chord * c;
+      os << j << ',' << n(eta) << ',' << n(y) << ',' << n(c) << ',' << n(p.twist_deg * y / p.span) << ','
+         << n(t0) << ',' << n(p.camber_over_chord * c) << '\n';
+    }
+  }
+  return os.str();
+}
+
+/// Counts, volumes and Jacobians: the part of summary.json every analysis shares.
+void AddMeshSummary(const RunConfig& config, const CaseMeshes& m, Json& s) {
+  int blade = 0, wake = 0, hub = 0, hex = 0, wedge = 0;
+  for (const Panel& p : m.panels.panels) {
+    if (p.kind == PanelKind::kBlade) ++blade;
+    if (p.kind == PanelKind::kWake) ++wake;
+    if (p.kind == PanelKind::kHub) ++hub;
+  }
+  for (const SolidElement& e : m.solid.elements) {
+    if (e.type == ElementType::kHex20 || e.type == ElementType::kHex8) ++hex;
+    if (e.type == ElementType::kWedge15 || e.type == ElementType::kWedge6) ++wedge;
+  }
+  const int solid_nodes = static_cast<int>(m.solid.nodes.size());
+  s["geometry"] = config.geometry_kind == GeometryKind::kPropeller ? "propeller" : "foil";
+  s["mesh"] = {{"chordwise_panels", config.mesh.chordwise_panels},
+               {"spanwise_panels", config.mesh.spanwise_panels},
+               {"panels", m.panels.panels.size()},
+               {"blade_panels", blade},
+               {"wake_panels", wake},
+               {"hub_panels", hub},
+               {"panel_nodes", m.panels.nodes.size()},
+               {"solid_nodes", solid_nodes},
+               {"solid_elements", m.solid.elements.size()},
+               {"hex_elements", hex},
+               {"wedge_elements", wedge},
+               {"element", FeElementName(config.mesh.fe_element)},
+               {"layers", m.solid.layers},
+               {"clamped_nodes", m.solid.clamped_nodes.size()},
+               {"dofs", 3 * solid_nodes},
+               {"free_dofs", 3 * (solid_nodes - static_cast<int>(m.solid.clamped_nodes.size()))}};
+  Json vol = {{"panel", nullptr}, {"solid", m.solid_volume}, {"relative_difference", nullptr}};
+  if (m.panel_volume) {
+    vol["panel"] = *m.panel_volume;
+    vol["relative_difference"] = (*m.panel_volume - m.solid_volume) / m.solid_volume;
+  }
+  s["blade_volume_m3"] = vol;
+  if (m.closure) s["panel_closure"] = *m.closure;
+  if (m.expanded_area_ratio) s["expanded_area_ratio"] = *m.expanded_area_ratio;
+  s["jacobian"] = {{"min_det", m.jacobian.min_det},
+                   {"min_det_element", m.jacobian.min_det_element},
+                   {"worst_ratio", m.jacobian.worst_ratio},
+                   {"worst_ratio_element", m.jacobian.worst_ratio_element},
+                   {"non_positive_elements", m.jacobian.non_positive}};
+}
+
+void PrintMeshSummary(const RunConfig& config, const CaseMeshes& m, std::ostream& out) {
+  int blade = 0, wake = 0, hub = 0, hex = 0, wedge = 0;
+  for (const Panel& p : m.panels.panels) {
+    blade += p.kind == PanelKind::kBlade;
+    wake += p.kind == PanelKind::kWake;
+    hub += p.kind == PanelKind::kHub;
+  }
+  for (const SolidElement& e : m.solid.elements) {
+    hex += e.type == ElementType::kHex20 || e.type == ElementType::kHex8;
+    wedge += e.type == ElementType::kWedge15 || e.type == ElementType::kWedge6;
+  }
+  out << "case " << config.name << " (" << (config.geometry_kind == GeometryKind::kPropeller ? "propeller" : "foil")
+      << ", analysis " << config.analysis << ") from " << config.source.string() << "\n";
+  out << "  panel mesh  : " << m.panels.panels.size() << " panels (" << blade << " blade, " << wake << " wake, "
+      << hub << " hub), " << m.panels.nodes.size() << " nodes, NC x MR = " << config.mesh.chordwise_panels << " x "
+      << config.mesh.spanwise_panels << "\n";
+  out << "  solid mesh  : " << m.solid.elements.size() << " elements (" << hex << " hex, " << wedge << " wedge, "
+      << FeElementName(config.mesh.fe_element) << ", " << m.solid.layers << " layer(s)), " << m.solid.nodes.size()
+      << " nodes, " << 3 * m.solid.nodes.size() << " dofs\n";
+  out << "  blade volume: solid " << Sci(m.solid_volume) << " m^3";
+  if (m.panel_volume) {
+    out << ", panels " << Sci(*m.panel_volume) << " m^3 (difference "
+        << Sci(100.0 * (*m.panel_volume - m.solid_volume) / m.solid_volume, 3) << " %)";
+  } else {
+    out << ", panels: open surface (hub or no root cap)";
+  }
+  out << "\n";
+  if (m.expanded_area_ratio) out << "  expanded area ratio A_E/A_0: " << Sci(*m.expanded_area_ratio) << "\n";
+  out << "  worst Jacobian: min det J " << Sci(m.jacobian.min_det) << " m^3 (element " << m.jacobian.min_det_element
+      << "), min/max det J " << Sci(m.jacobian.worst_ratio) << " (element " << m.jacobian.worst_ratio_element << ")";
+  if (m.jacobian.non_positive > 0) out << ", " << m.jacobian.non_positive << " element(s) with det J <= 0";
+  out << "\n";
+}
+
+Status MeshAnalysis(AnalysisContext& ctx) {
+  // Everything is built before the output folder exists; the mesh analysis only judges it.
+  if (ctx.meshes.jacobian.non_positive > 0) {
+    return Status::Make(StatusCode::kNumericalError,
+                        std::to_string(ctx.meshes.jacobian.non_positive) +
+                            " solid element(s) have det J <= 0 at an integration point (first bad: element " +
+                            std::to_string(ctx.meshes.jacobian.min_det_element) + ")");
+  }
+  return Status::Ok();
+}
+
+std::string Now() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+/// Loads the case, checks that the analysis exists and builds the meshes; reports errors.
+struct Prepared {
+  RunConfig config;
+  CaseMeshes meshes;
+};
+std::optional<Prepared> Prepare(const std::filesystem::path& case_file, bool need_implementation,
+                                std::ostream& err) {
+  Prepared p;
+  p.config = LoadRunConfig(case_file);
+  const auto& table = Analyses();
+  auto it = table.find(p.config.analysis);
+  if (it == table.end() || (need_implementation && !it->second)) {
+    err << "hydroflex: error: "
+        << LocateInputError(p.config, InputError("case.analysis", "analysis '" + p.config.analysis +
+                                                                      "' is not implemented yet"))
+               .what()
+        << "\n";
+    return std::nullopt;
+  }
+  p.meshes = BuildCaseMeshes(p.config);
+  return p;
+}
+
+}  // namespace
+
+CaseMeshes BuildCaseMeshes(const RunConfig& config) {
+  CaseMeshes m;
+  try {
+    if (config.geometry_kind == GeometryKind::kPropeller) {
+      auto s = std::make_unique<PropellerSurface>(*config.propeller);
+      m.expanded_area_ratio = s->ExpandedAreaRatio();
+      m.surface = std::move(s);
+    } else {
+      m.surface = std::make_unique<FoilSurface>(*config.foil);
+    }
+    m.panels = BuildPanelMesh(*m.surface, config.mesh);
+    m.solid = BuildSolidMesh(*m.surface, m.panels, config.mesh);
+  } catch (const InputError& e) {
+    throw LocateInputError(config, e);
+  }
+  m.jacobian = CheckJacobians(m.solid);
+  m.solid_volume = SolidVolume(m.solid);
+  // The key blade is a closed surface when its root is capped (no hub).
+  if (!config.mesh.hub.enabled && config.mesh.root_cap) {
+    std::vector<int> ids;
+    double area = 0.0;
+    for (int i = 0; i < static_cast<int>(m.panels.panels.size()); ++i) {
+      const Panel& p = m.panels.panels[static_cast<std::size_t>(i)];
+      const bool part = p.kind == PanelKind::kBlade || p.kind == PanelKind::kTipCap || p.kind == PanelKind::kRootCap;
+      if (part && p.blade == 0) {
+        ids.push_back(i);
+        area += p.area;
+      }
+    }
+    m.closure = m.panels.VectorArea(ids).norm() / area;
+  }
+  // Blade volume from the panels by the divergence theorem with F = (x, 0, 0): the root and tip
+  // sections lie on cylinders (or planes for a foil) where n_x = 0, so no cap is needed and the
+  // value is comparable with the solid volume (PanelMesh::BladeVolume).
+  m.panel_volume = m.panels.BladeVolume(0);
+  return m;
+}
+
+const std::map<std::string, AnalysisFunction>& Analyses() {
+  // Later issues fill in the other entries (modal: solver/fem, open_water: solver/bem, ...).
+  static const std::map<std::string, AnalysisFunction> table = [] {
+    std::map<std::string, AnalysisFunction> t;
+    for (const std::string& name : AnalysisNames()) t[name] = nullptr;
+    t["mesh"] = MeshAnalysis;
+    return t;
+  }();
+  return table;
+}
+
+int RunCommand(const std::filesystem::path& case_file, const std::optional<std::filesystem::path>& out_dir,
+               std::ostream& out, std::ostream& err) {
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    std::optional<Prepared> prep;
+    try {
+      prep = Prepare(case_file, true, err);
+    } catch (const ConfigError& e) {
+      err << "hydroflex: error: " << e.what() << "\n";
+      return kExitInputError;
+    }
+    if (!prep) return kExitInputError;
+    const RunConfig& config = prep->config;
+    const CaseMeshes& meshes = prep->meshes;
+    const std::filesystem::path dir = out_dir ? *out_dir : std::filesystem::path("results") / config.name;
+
+    // From here on the case is valid: create the folder and write.
+    std::filesystem::create_directories(dir);
+    WriteFileAtomically(dir / "config.resolved.yaml", ResolvedYaml(config));
+    Json summary;
+    summary["status"] = "ok";
+    summary["message"] = "";
+    summary["analysis"] = config.analysis;
+    summary["wall_time_s"] = 0.0;
+    summary["version"] = HF_VERSION;
+    summary["case"] = config.name;
+    summary["source"] = std::filesystem::absolute(config.source).lexically_normal().string();
+    summary["date_utc"] = Now();
+    AddMeshSummary(config, meshes, summary);
+    WriteFileAtomically(dir / "sections.csv", SectionsCsv(config, meshes));
+    if (config.output.vtu) {
+      WritePanelMeshVtu(dir / "panels.vtu", meshes.panels);
+      WriteSolidMeshVtu(dir / "solid.vtu", meshes.solid);
+    }
+    AnalysisContext ctx{config, meshes, dir, summary, out};
+    const Status status = Analyses().at(config.analysis)(ctx);
+    summary["status"] = std::string(StatusName(status.code));
+    summary["message"] = status.message;
+    summary["wall_time_s"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    WriteFileAtomically(dir / "summary.json", summary.dump(2) + "\n");
+
+    PrintMeshSummary(config, meshes, out);
+    out << "  output      : " << (dir / "").string() << " (config.resolved.yaml, summary.json, sections.csv"
+        << (config.output.vtu ? ", panels.vtu, solid.vtu" : "") << ")\n";
+    if (!status.ok()) {
+      err << "hydroflex: " << StatusName(status.code) << ": " << status.message << "\n";
+      return kExitNumericalFailure;
+    }
+    return kExitOk;
+  } catch (const std::exception& e) {
+    err << "hydroflex: internal error: " << e.what() << "\n";
+    return kExitOther;
+  }
+}
+
+int CheckCommand(const std::filesystem::path& case_file, std::ostream& out, std::ostream& err) {
+  try {
+    std::optional<Prepared> prep;
+    try {
+      prep = Prepare(case_file, false, err);
+    } catch (const ConfigError& e) {
+      err << "hydroflex: error: " << e.what() << "\n";
+      return kExitInputError;
+    }
+    if (!prep) return kExitInputError;
+    PrintMeshSummary(prep->config, prep->meshes, out);
+    if (!Analyses().at(prep->config.analysis)) {
+      out << "  note: analysis '" << prep->config.analysis << "' is valid but `hydroflex run` does not implement it yet\n";
+    }
+    out << "check passed: " << prep->config.source.string() << " is valid (nothing written)\n";
+    return prep->meshes.jacobian.non_positive > 0 ? kExitNumericalFailure : kExitOk;
+  } catch (const std::exception& e) {
+    err << "hydroflex: internal error: " << e.what() << "\n";
+    return kExitOther;
+  }
+}
+
+int SchemaCommand(bool markdown, std::ostream& out) {
+  out << (markdown ? SchemaMarkdown() : SchemaTable());
+  return kExitOk;
+}
+
+}  // namespace hf

@@ -1,0 +1,850 @@
+#include "studies/config/load.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "hf/config.hpp"
+#include "parametrization/geometry/radial_distribution.hpp"
+#include "parametrization/geometry/section.hpp"
+#include "studies/config/enum_names.hpp"
+#include "studies/config/schema.hpp"
+
+namespace hf {
+namespace {
+
+constexpr const char* kDistributions = "geometry.propeller.distributions";
+constexpr const char* kDistributionsFile = "geometry.propeller.distributions_file";
+constexpr long long kMaxInt = 1000000000;
+
+// ---------------------------------------------------------------------------------------------
+// Scalar parsing (strict: the whole text must be the value).
+
+std::optional<long long> ParseIntText(const std::string& s) {
+  std::string_view v = s;
+  if (!v.empty() && v.front() == '+') v.remove_prefix(1);
+  long long out = 0;
+  auto res = std::from_chars(v.data(), v.data() + v.size(), out);
+  if (v.empty() || res.ec != std::errc() || res.ptr != v.data() + v.size()) return std::nullopt;
+  return out;
+}
+
+std::optional<double> ParseDoubleText(const std::string& s) {
+  static const std::map<std::string, double> special = {
+      {".inf", HUGE_VAL}, {".Inf", HUGE_VAL}, {".INF", HUGE_VAL}, {"+.inf", HUGE_VAL},
+      {"+.Inf", HUGE_VAL}, {"+.INF", HUGE_VAL}, {"-.inf", -HUGE_VAL}, {"-.Inf", -HUGE_VAL},
+      {"-.INF", -HUGE_VAL}, {"inf", HUGE_VAL}, {"-inf", -HUGE_VAL}};
+  if (auto it = special.find(s); it != special.end()) return it->second;
+  std::string_view v = s;
+  if (!v.empty() && v.front() == '+') v.remove_prefix(1);
+  double out = 0.0;
+  auto res = std::from_chars(v.data(), v.data() + v.size(), out);
+  if (v.empty() || res.ec != std::errc() || res.ptr != v.data() + v.size() || std::isnan(out)) {
+    return std::nullopt;
+  }
+  return out;
+}
+
+std::optional<bool> ParseBoolText(const std::string& s) {
+  static const std::set<std::string> yes = {"true", "True", "TRUE", "yes", "Yes", "YES", "on", "On", "ON"};
+  static const std::set<std::string> no = {"false", "False", "FALSE", "no", "No", "NO", "off", "Off", "OFF"};
+  if (yes.count(s)) return true;
+  if (no.count(s)) return false;
+  return std::nullopt;
+}
+
+/// How a node looks to the user, for "expected X, got Y".
+std::string Describe(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Null: return "no value";
+    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Undefined: return "nothing";
+  }
+  return "?";
+}
+
+std::string Join(const std::vector<std::string>& v, const std::string& sep) {
+  std::string s;
+  for (const std::string& x : v) s += (s.empty() ? "" : sep) + x;
+  return s;
+}
+
+std::string LastComponent(const std::string& path) {
+  const auto dot = path.rfind('.');
+  return dot == std::string::npos ? path : path.substr(dot + 1);
+}
+
+std::string Parent(const std::string& path) {
+  const auto dot = path.rfind('.');
+  return dot == std::string::npos ? std::string() : path.substr(0, dot);
+}
+
+/// The closest of `candidates` to `name` when it is a plausible typo of it, else "".
+std::string ClosestName(const std::string& name, const std::vector<std::string>& candidates) {
+  std::string best;
+  int best_d = std::numeric_limits<int>::max();
+  for (const std::string& c : candidates) {
+    // A truncated name ("naca66" for "naca66_tmb") is the likeliest slip of all.
+    const bool prefix = name.size() >= 3 && c.size() > name.size() && c.compare(0, name.size(), name) == 0;
+    const int d = prefix ? 0 : EditDistance(name, c);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  const int limit = std::max<int>(2, static_cast<int>(name.size()) / 3);
+  return best_d <= limit ? best : std::string();
+}
+
+/// Splits "a.b.c[3]" into ("a.b.c", 3); index -1 when absent.
+std::pair<std::string, int> SplitIndex(const std::string& key) {
+  if (!key.empty() && key.back() == ']') {
+    const auto open = key.rfind('[');
+    if (open != std::string::npos) {
+      if (auto i = ParseIntText(key.substr(open + 1, key.size() - open - 2))) {
+        return {key.substr(0, open), static_cast<int>(*i)};
+      }
+    }
+  }
+  return {key, -1};
+}
+
+std::vector<std::string> SplitPath(const std::string& path) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : path) {
+    if (c == '.') {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+bool StartsWith(const std::string& s, const std::string& prefix) {
+  return s.size() >= prefix.size() && s.compare(0, prefix.size(), prefix) == 0;
+}
+
+/// Maps a key path of the parametrization (an hf::InputError key, which may name a struct field
+/// such as "mesh.fe_layers" or "geometry.propeller.chord[3]") to the schema path the user writes.
+std::string ToSchemaPath(const std::string& key, GeometryKind kind) {
+  if (key.empty() || FindKey(key) || IsSection(key)) return key;
+  static const std::map<std::string, std::string> exact = {
+      {"mesh.fe_element", "mesh.fe.element"}, {"mesh.fe_layers", "mesh.fe.layers"},
+      {"mesh.element", "mesh.fe.element"},    {"mesh.layers", "mesh.fe.layers"}};
+  if (auto it = exact.find(key); it != exact.end()) return it->second;
+  const bool propeller = kind == GeometryKind::kPropeller;
+  const std::string branch = propeller ? "geometry.propeller." : "geometry.foil.";
+  std::string last = LastComponent(key);
+  static const std::map<std::string, std::string> prop_alias = {
+      {"chord", "chord_over_D"},   {"pitch", "pitch_over_D"},          {"skew", "skew_deg"},
+      {"rake", "rake_over_D"},     {"camber", "camber_over_c"},        {"r", "r_over_R"},
+      {"r_R", "r_over_R"},         {"abscissae", "r_over_R"},          {"c_D", "chord_over_D"},
+      {"P_D", "pitch_over_D"},     {"rake_D", "rake_over_D"},          {"fmax_c", "camber_over_c"},
+      {"tmax_c", "thickness"},     {"thickness_over_diameter", "thickness_reference"}};
+  static const std::map<std::string, std::string> foil_alias = {{"camber", "camber_over_chord"}};
+  const auto& alias = propeller ? prop_alias : foil_alias;
+  if (auto it = alias.find(last); it != alias.end()) last = it->second;
+  const bool is_mesh = StartsWith(key, "mesh");
+  const KeySpec* best = nullptr;
+  int best_score = -1;
+  for (const KeySpec& k : Schema()) {
+    if (LastComponent(k.path) != last) continue;
+    const bool in_mesh = StartsWith(k.path, "mesh.");
+    if (is_mesh != in_mesh) continue;
+    if (!in_mesh && !StartsWith(k.path, branch)) continue;
+    // Prefer the longest common prefix with the given key, then values over enum choices.
+    int common = 0;
+    while (common < static_cast<int>(std::min(k.path.size(), key.size())) && k.path[common] == key[common]) {
+      ++common;
+    }
+    const int score = common * 2 + (k.type == KeyType::kEnum ? 0 : 1);
+    if (score > best_score) {
+      best_score = score;
+      best = &k;
+    }
+  }
+  return best ? best->path : key;
+}
+
+/// Finds the YAML position of a key path in a document (see LocateInputError).
+class Locator {
+ public:
+  Locator(std::filesystem::path file, const YAML::Node& document, std::filesystem::path csv,
+          const std::vector<int>& csv_lines)
+      : file_(std::move(file)), doc_(document), csv_(std::move(csv)), csv_lines_(csv_lines) {}
+
+  /// The error for `path` (schema path) with list index `index` (-1 = none).
+  ConfigError Error(const std::string& path, int index, const std::string& message) const {
+    const std::string shown = index >= 0 ? path + "[" + std::to_string(index) + "]" : path;
+    if (path.empty()) return ConfigError(file_, 0, 0, "", message);
+    const std::vector<std::string> comps = path.empty() ? std::vector<std::string>{} : SplitPath(path);
+    YAML::Node cur = doc_;
+    YAML::Mark mark;  // line 0, column 0: the start of the file
+    bool found_all = true;
+    for (const std::string& c : comps) {
+      bool found = false;
+      if (cur.IsMap()) {
+        for (auto it = cur.begin(); it != cur.end(); ++it) {
+          if (it->first.IsScalar() && it->first.Scalar() == c) {
+            mark = it->first.Mark();
+            YAML::Node next = it->second;
+            cur.reset(next);
+            found = true;
+            break;
+          }
+        }
+      }
+      if (!found) {
+        found_all = false;
+        break;
+      }
+    }
+    if (!found_all && !csv_.empty() && StartsWith(path, std::string(kDistributions) + ".")) {
+      const int line = index >= 0 && index < static_cast<int>(csv_lines_.size()) ? csv_lines_[index]
+                       : csv_lines_.empty()                                      ? 0
+                                                                                 : csv_lines_.front() - 1;
+      return ConfigError(csv_, line, line > 0 ? 1 : 0, shown, message);
+    }
+    if (found_all && !comps.empty()) {
+      YAML::Mark value_mark = cur.Mark();
+      if (index >= 0 && cur.IsSequence() && index < static_cast<int>(cur.size())) {
+        value_mark = cur[index].Mark();
+      }
+      if (value_mark.line >= 0 && !cur.IsNull()) mark = value_mark;
+    }
+    return ConfigError(file_, mark.line + 1, mark.column + 1, shown, message);
+  }
+
+ private:
+  std::filesystem::path file_;
+  YAML::Node doc_;
+  std::filesystem::path csv_;
+  std::vector<int> csv_lines_;
+};
+
+// ---------------------------------------------------------------------------------------------
+
+/// Radial tables of a propeller, whether inline or from the CSV file.
+struct Tables {
+  std::vector<double> r, chord, pitch, skew, rake, camber, thickness;
+  std::map<std::string, std::vector<std::string>> text;  // schema leaf name -> value texts
+};
+
+class Loader {
+ public:
+  Loader(const std::string& text, std::filesystem::path source) : file_(std::move(source)) {
+    try {
+      root_ = YAML::Load(text);
+    } catch (const YAML::ParserException& e) {
+      throw ConfigError(file_, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg);
+    }
+  }
+
+  RunConfig Load() {
+    if (root_.IsNull()) {
+      throw ConfigError(file_, 0, 0, "", "the case file is empty (at least geometry.kind is required)");
+    }
+    if (!root_.IsMap()) {
+      throw Fail(root_, "", "expected a mapping of keys at the top level, got " + Describe(root_));
+    }
+    Walk(root_, "");
+
+    RunConfig cfg;
+    cfg.source = file_;
+    cfg.document = root_;
+    cfg.name = Has("case.name") ? Str("case.name") : file_.stem().string();
+    CheckName(cfg.name);
+    cfg.analysis = Str("case.analysis");
+    if (!Has("geometry.kind")) throw Missing("geometry.kind");
+    const std::string kind = Str("geometry.kind");
+    cfg.geometry_kind = kind == "foil" ? GeometryKind::kFoil : GeometryKind::kPropeller;
+    kind_ = cfg.geometry_kind;
+    const std::string other = kind == "foil" ? "geometry.propeller" : "geometry.foil";
+    if (key_marks_.count(other)) {
+      throw FailKey(other, "does not apply: geometry.kind is '" + kind + "' (remove '" + LastComponent(other) +
+                               "' or change geometry.kind)");
+    }
+
+    try {
+      if (cfg.geometry_kind == GeometryKind::kPropeller) {
+        Tables t = ReadTables();
+        cfg.distributions_file = csv_;
+        cfg.distributions_file_lines = csv_lines_;
+        cfg.propeller = BuildPropeller(t, cfg.name);
+        tables_ = std::move(t);
+      } else {
+        cfg.foil = BuildFoil(cfg.name);
+      }
+      cfg.mesh = BuildMesh();
+    } catch (const InputError& e) {
+      throw LocateHere(e);
+    }
+    cfg.material.youngs_modulus = Double("material.youngs_modulus");
+    cfg.material.poisson_ratio = Double("material.poisson_ratio");
+    cfg.material.density = Double("material.density");
+    cfg.output.vtu = Bool("output.vtu");
+    cfg.resolved = Resolve(cfg);
+    return cfg;
+  }
+
+ private:
+  // --- errors --------------------------------------------------------------------------------
+  static int Line(const YAML::Mark& m) { return m.line >= 0 ? m.line + 1 : 0; }
+  static int Col(const YAML::Mark& m) { return m.column >= 0 ? m.column + 1 : 0; }
+
+  ConfigError Fail(const YAML::Node& at, const std::string& key, const std::string& message) const {
+    YAML::Mark m = at.Mark();
+    if (m.line < 0 && key_marks_.count(key)) m = key_marks_.at(key);
+    return ConfigError(file_, Line(m), Col(m), key, message);
+  }
+  ConfigError FailAt(const YAML::Mark& m, const std::string& key, const std::string& message) const {
+    return ConfigError(file_, Line(m), Col(m), key, message);
+  }
+  /// At the key itself, or the nearest parent present in the file.
+  ConfigError FailKey(const std::string& key, const std::string& message) const {
+    std::string p = key;
+    while (!p.empty() && !key_marks_.count(p)) p = Parent(p);
+    if (p.empty()) return ConfigError(file_, 1, 1, key, message);
+    return FailAt(key_marks_.at(p), key, message);
+  }
+  /// At the value of a present key (its list element when index >= 0).
+  ConfigError FailValue(const std::string& key, int index, const std::string& message) const {
+    const YAML::Node& n = values_.at(key);
+    const std::string shown = index >= 0 ? key + "[" + std::to_string(index) + "]" : key;
+    if (index >= 0 && n.IsSequence() && index < static_cast<int>(n.size())) return Fail(n[index], shown, message);
+    return Fail(n, shown, message);
+  }
+  ConfigError Missing(const std::string& key) const {
+    const KeySpec* spec = FindKey(key);
+    std::string msg = "required key is missing";
+    if (spec && spec->type == KeyType::kEnum) msg += " (one of: " + Join(spec->allowed, ", ") + ")";
+    if (spec && !spec->description.empty()) msg += "; " + spec->description;
+    return FailKey(key, msg);
+  }
+  ConfigError LocateHere(const InputError& e) const {
+    auto [raw, index] = SplitIndex(e.key());
+    const std::string path = ToSchemaPath(raw, kind_);
+    return Locator(file_, root_, csv_, csv_lines_).Error(path, index, e.what());
+  }
+
+  // --- phase 1: keys, types, ranges ------------------------------------------------------------
+  void Walk(const YAML::Node& map, const std::string& path) {
+    std::map<std::string, YAML::Mark> seen;
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      const YAML::Node key = it->first;  // a copy: it->first lives in a temporary
+      if (!key.IsScalar()) throw Fail(key, path, "keys must be plain names, got " + Describe(key));
+      const std::string name = key.Scalar();
+      const std::string child = path.empty() ? name : path + "." + name;
+      if (auto s = seen.find(name); s != seen.end()) {
+        throw Fail(key, child, "duplicate key (first given on line " + std::to_string(Line(s->second)) + ")");
+      }
+      seen[name] = key.Mark();
+      key_marks_[child] = key.Mark();
+      const YAML::Node value = it->second;
+      if (const KeySpec* spec = FindKey(child)) {
+        values_[child] = value;
+        CheckValue(*spec, value, child);
+      } else if (IsSection(child)) {
+        if (!value.IsMap()) {
+          throw Fail(value.IsNull() ? key : value, child,
+                     "expected a mapping of keys (" + Join(ChildNames(child), ", ") + "), got " + Describe(value));
+        }
+        Walk(value, child);
+      } else {
+        throw Fail(key, child, UnknownKeyMessage(name, path));
+      }
+    }
+  }
+
+  static std::string UnknownKeyMessage(const std::string& name, const std::string& parent) {
+    const std::vector<std::string> siblings = ChildNames(parent);
+    std::string msg = "unknown key '" + name + "'";
+    std::string suggestion = ClosestName(name, siblings);
+    if (!suggestion.empty()) {
+      msg += "; did you mean '" + suggestion + "'?";
+    } else {
+      // The right name in the wrong place?
+      std::string elsewhere;
+      for (const KeySpec& k : Schema()) {
+        if (LastComponent(k.path) == name) {
+          elsewhere = k.path;
+          break;
+        }
+      }
+      if (!elsewhere.empty()) msg += "; did you mean '" + elsewhere + "'? (it belongs in '" + Parent(elsewhere) + "')";
+    }
+    msg += " (allowed " + (parent.empty() ? std::string("at the top level") : "in '" + parent + "'") + ": " +
+           Join(siblings, ", ") + ")";
+    return msg;
+  }
+
+  void CheckValue(const KeySpec& spec, const YAML::Node& value, const std::string& path) const {
+    if (spec.type == KeyType::kDoubleList) {
+      if (!value.IsSequence()) throw Fail(value, path, "expected a list of numbers, got " + Describe(value));
+      if (value.size() == 0) throw Fail(value, path, "the list is empty");
+      for (std::size_t i = 0; i < value.size(); ++i) {
+        CheckNumber(spec, value[i], path + "[" + std::to_string(i) + "]", false);
+      }
+      return;
+    }
+    if (!value.IsScalar()) {
+      const std::string want = spec.type == KeyType::kInt      ? "an integer"
+                               : spec.type == KeyType::kDouble ? "a number"
+                               : spec.type == KeyType::kBool   ? "true or false"
+                               : spec.type == KeyType::kEnum   ? "one of " + Join(spec.allowed, ", ")
+                                                               : "a string";
+      throw Fail(value, path, "expected " + want + ", got " + Describe(value));
+    }
+    const std::string& s = value.Scalar();
+    switch (spec.type) {
+      case KeyType::kInt:
+        CheckNumber(spec, value, path, true);
+        break;
+      case KeyType::kDouble:
+        CheckNumber(spec, value, path, false);
+        break;
+      case KeyType::kBool:
+        if (!ParseBoolText(s)) throw Fail(value, path, "expected true or false, got '" + s + "'");
+        break;
+      case KeyType::kEnum:
+        if (std::find(spec.allowed.begin(), spec.allowed.end(), s) == spec.allowed.end()) {
+          std::string msg = "value '" + s + "' is not one of: " + Join(spec.allowed, ", ");
+          const std::string guess = ClosestName(s, spec.allowed);
+          if (!guess.empty()) msg += "; did you mean '" + guess + "'?";
+          throw Fail(value, path, msg);
+        }
+        break;
+      case KeyType::kString:
+        if (s.empty()) throw Fail(value, path, "expected a non-empty string");
+        break;
+      case KeyType::kDoubleList:
+        break;
+    }
+  }
+
+  void CheckNumber(const KeySpec& spec, const YAML::Node& value, const std::string& path, bool integer) const {
+    if (!value.IsScalar()) {
+      throw Fail(value, path, std::string("expected ") + (integer ? "an integer" : "a number") + ", got " +
+                                  Describe(value));
+    }
+    const std::string& s = value.Scalar();
+    double v = 0.0;
+    if (integer) {
+      auto i = ParseIntText(s);
+      if (!i) {
+        throw Fail(value, path,
+                   std::string("expected an integer, got '") + s + "'" + (ParseDoubleText(s) ? " (not a whole number)" : ""));
+      }
+      if (std::llabs(*i) > kMaxInt) throw Fail(value, path, "value " + s + " is too large");
+      v = static_cast<double>(*i);
+    } else {
+      auto d = ParseDoubleText(s);
+      if (!d) throw Fail(value, path, "expected a number, got '" + s + "'");
+      v = *d;
+      if (!std::isfinite(v)) throw Fail(value, path, "expected a finite number, got '" + s + "'");
+    }
+    if (!spec.InRange(v)) {
+      std::string range = spec.RangeText();
+      if (StartsWith(range, "even, ")) range = range.substr(6);
+      throw Fail(value, path, "value " + s + " is outside the allowed range " + range);
+    }
+    if (spec.even && static_cast<long long>(v) % 2 != 0) throw Fail(value, path, "value " + s + " must be even");
+  }
+
+  // --- typed access (value as given, or the schema default) -----------------------------------
+  bool Has(const std::string& path) const { return values_.count(path) > 0; }
+  std::string Text(const std::string& path) const {
+    if (Has(path)) return values_.at(path).Scalar();
+    const KeySpec* spec = FindKey(path);
+    HF_VERIFY(spec, "no schema key " << path);
+    return spec->default_value;
+  }
+  std::string Str(const std::string& path) const { return Text(path); }
+  double Double(const std::string& path) const {
+    auto v = ParseDoubleText(Text(path));
+    HF_VERIFY(v, "bad default of " << path);
+    return *v;
+  }
+  int Int(const std::string& path) const {
+    auto v = ParseIntText(Text(path));
+    HF_VERIFY(v, "bad default of " << path);
+    return static_cast<int>(*v);
+  }
+  bool Bool(const std::string& path) const {
+    auto v = ParseBoolText(Text(path));
+    HF_VERIFY(v, "bad default of " << path);
+    return *v;
+  }
+
+  void CheckName(const std::string& name) const {
+    const bool bad = name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos ||
+                     name.find('\\') != std::string::npos;
+    if (bad) {
+      const std::string msg = "'" + name + "' cannot name an output folder (no '/', '\\', '.' or '..')";
+      if (Has("case.name")) throw FailValue("case.name", -1, msg);
+      throw ConfigError(file_, 0, 0, "case.name", msg + "; set case.name");
+    }
+  }
+
+  // --- phase 2: propeller tables --------------------------------------------------------------
+  Tables ReadTables() {
+    const std::string d = std::string(kDistributions) + ".";
+    const std::vector<std::string> names = {"r_over_R",    "chord_over_D",  "pitch_over_D", "skew_deg",
+                                            "rake_over_D", "camber_over_c", "thickness"};
+    bool any_inline = false;
+    for (const std::string& n : names) any_inline = any_inline || Has(d + n);
+    if (Has(kDistributionsFile)) {
+      if (any_inline || key_marks_.count(kDistributions)) {
+        throw FailKey(kDistributionsFile,
+                      "give either distributions_file or the inline lists of 'distributions', not both");
+      }
+      return ReadCsv();
+    }
+    if (!key_marks_.count(kDistributions)) {
+      throw FailKey(kDistributions,
+                    "required: the radial distributions (inline lists r_over_R, chord_over_D, pitch_over_D, "
+                    "thickness, ...) or distributions_file");
+    }
+    for (const char* n : {"r_over_R", "chord_over_D", "pitch_over_D", "thickness"}) {
+      if (!Has(d + n)) throw Missing(d + n);
+    }
+    Tables t;
+    const std::size_t count = values_.at(d + "r_over_R").size();
+    const int r_line = Line(values_.at(d + "r_over_R").Mark());
+    for (const std::string& n : names) {
+      const std::string path = d + n;
+      std::vector<std::string> text;
+      if (Has(path)) {
+        const YAML::Node& list = values_.at(path);
+        if (list.size() != count) {
+          throw Fail(list, path,
+                     "has " + std::to_string(list.size()) + " values but r_over_R (line " + std::to_string(r_line) +
+                         ") has " + std::to_string(count) + "; all distributions need one value per station");
+        }
+        for (std::size_t i = 0; i < list.size(); ++i) text.push_back(list[i].Scalar());
+      } else {
+        text.assign(count, "0");
+      }
+      t.text[n] = text;
+    }
+    FillNumbers(t);
+    return t;
+  }
+
+  static void FillNumbers(Tables& t) {
+    auto num = [&](const std::string& n) {
+      std::vector<double> v;
+      for (const std::string& s : t.text.at(n)) v.push_back(*ParseDoubleText(s));
+      return v;
+    };
+    t.r = num("r_over_R");
+    t.chord = num("chord_over_D");
+    t.pitch = num("pitch_over_D");
+    t.skew = num("skew_deg");
+    t.rake = num("rake_over_D");
+    t.camber = num("camber_over_c");
+    t.thickness = num("thickness");
+  }
+
+  Tables ReadCsv() {
+    const YAML::Node& node = values_.at(kDistributionsFile);
+    const std::filesystem::path rel = node.Scalar();
+    const std::filesystem::path path = rel.is_absolute() ? rel : file_.parent_path() / rel;
+    std::ifstream in(path);
+    if (!in) throw Fail(node, kDistributionsFile, "cannot open '" + path.string() + "'");
+    const bool over_d = Str("geometry.propeller.thickness_reference") == "diameter";
+    // CSV column -> schema list name, and whether the column is required.
+    const std::vector<std::tuple<std::string, std::string, bool>> columns = {
+        {"r_R", "r_over_R", true},         {"c_D", "chord_over_D", true},
+        {"P_D", "pitch_over_D", true},     {"skew_deg", "skew_deg", false},
+        {"rake_D", "rake_over_D", false},  {over_d ? "tmax_D" : "tmax_c", "thickness", true},
+        {"fmax_c", "camber_over_c", false}};
+    const std::string key = kDistributionsFile;
+    std::vector<std::string> header;
+    std::map<std::string, int> index;
+    Tables t;
+    for (const auto& c : columns) t.text[std::get<1>(c)];
+    std::string line;
+    int line_no = 0, header_line = 0;
+    while (std::getline(in, line)) {
+      ++line_no;
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      const auto first = line.find_first_not_of(" \t");
+      if (first == std::string::npos || line[first] == '#') continue;
+      // Split on commas, remembering each field's column.
+      std::vector<std::pair<std::string, int>> fields;
+      std::size_t start = 0;
+      while (true) {
+        const std::size_t comma = line.find(',', start);
+        std::string f = line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        const auto a = f.find_first_not_of(" \t");
+        const auto b = f.find_last_not_of(" \t");
+        fields.emplace_back(a == std::string::npos ? std::string() : f.substr(a, b - a + 1),
+                            static_cast<int>(start + (a == std::string::npos ? 0 : a)) + 1);
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
+      if (header.empty()) {
+        header_line = line_no;
+        for (std::size_t i = 0; i < fields.size(); ++i) {
+          header.push_back(fields[i].first);
+          index[fields[i].first] = static_cast<int>(i);
+        }
+        for (const auto& [col, name, required] : columns) {
+          if (required && !index.count(col)) {
+            std::string msg = "column '" + col + "' is missing from the header (" + Join(header, ",") + ")";
+            if (col == "tmax_c" && index.count("tmax_D")) msg += "; the file gives tmax_D: set thickness_reference: diameter";
+            if (col == "tmax_D" && index.count("tmax_c")) msg += "; the file gives tmax_c: set thickness_reference: chord";
+            throw ConfigError(path, line_no, 1, key, msg);
+          }
+        }
+        continue;
+      }
+      if (fields.size() != header.size()) {
+        throw ConfigError(path, line_no, 1, key,
+                          "row has " + std::to_string(fields.size()) + " fields but the header has " +
+                              std::to_string(header.size()));
+      }
+      const int station = static_cast<int>(csv_lines_.size());
+      for (const auto& [col, name, required] : columns) {
+        auto it = index.find(col);
+        if (it == index.end()) {
+          t.text[name].push_back("0");
+          continue;
+        }
+        const auto& [text, column] = fields[static_cast<std::size_t>(it->second)];
+        auto v = ParseDoubleText(text);
+        if (!v || !std::isfinite(*v)) {
+          throw ConfigError(path, line_no, column, key,
+                            "column '" + col + "', station " + std::to_string(station) + ": expected a number, got '" +
+                                text + "'");
+        }
+        t.text[name].push_back(FormatNumber(*v));
+      }
+      csv_lines_.push_back(line_no);
+    }
+    if (header.empty()) throw Fail(node, key, "'" + path.string() + "' holds no header line");
+    if (csv_lines_.size() < 2) {
+      throw ConfigError(path, header_line, 1, key, "at least 2 stations are needed, the file gives " +
+                                                       std::to_string(csv_lines_.size()));
+    }
+    csv_ = path;
+    FillNumbers(t);
+    return t;
+  }
+
+  PropellerParams BuildPropeller(const Tables& t, const std::string& name) const {
+    const std::string p = "geometry.propeller.";
+    const std::string d = std::string(kDistributions) + ".";
+    auto station_error = [&](int i, const std::string& msg) {
+      if (!csv_.empty()) {
+        return ConfigError(csv_, csv_lines_[static_cast<std::size_t>(i)], 1,
+                           d + "r_over_R[" + std::to_string(i) + "]", msg);
+      }
+      return FailValue(d + "r_over_R", i, msg);
+    };
+    if (t.r.size() < 2) throw station_error(0, "at least 2 stations are needed");
+    for (std::size_t i = 1; i < t.r.size(); ++i) {
+      if (!(t.r[i] > t.r[i - 1])) {
+        // Needed before the interpolants can be built (PropellerParams::Validate sees built ones).
+        throw station_error(static_cast<int>(i), "r/R must increase strictly from station to station: r_over_R[" +
+                                                     std::to_string(i) + "] = " + FormatNumber(t.r[i]) +
+                                                     " follows r_over_R[" + std::to_string(i - 1) +
+                                                     "] = " + FormatNumber(t.r[i - 1]));
+      }
+    }
+    PropellerParams prop;
+    prop.name = name;
+    prop.blades = Int(p + "blades");
+    prop.diameter = Double(p + "diameter");
+    prop.hub_ratio = Double(p + "hub_ratio");
+    prop.tip_cut = Double(p + "tip_cut");
+    if (!(prop.tip_cut > prop.hub_ratio)) {
+      const std::string msg = "tip_cut = " + FormatNumber(prop.tip_cut) + " must be greater than hub_ratio = " +
+                              FormatNumber(prop.hub_ratio);
+      if (Has(p + "tip_cut")) throw FailValue(p + "tip_cut", -1, msg);
+      throw FailValue(p + "hub_ratio", -1, msg);
+    }
+    prop.thickness_over_diameter = Str(p + "thickness_reference") == "diameter";
+    const DistributionKind kind = ParseDistributionKind(Str(p + "interpolation"), p + "interpolation");
+    auto make = [&](const std::vector<double>& v, const std::string& list) {
+      try {
+        return RadialDistribution(kind, t.r, v);
+      } catch (const Error& e) {
+        throw InputError(d + list, std::string("cannot build the distribution: ") + e.what());
+      }
+    };
+    prop.chord = make(t.chord, "chord_over_D");
+    prop.pitch = make(t.pitch, "pitch_over_D");
+    prop.skew_deg = make(t.skew, "skew_deg");
+    prop.rake = make(t.rake, "rake_over_D");
+    prop.camber = make(t.camber, "camber_over_c");
+    prop.thickness = make(t.thickness, "thickness");
+    prop.section = SectionShape(ParseThicknessForm(Str(p + "section.thickness"), p + "section.thickness"),
+                                ParseMeanlineForm(Str(p + "section.meanline"), p + "section.meanline"),
+                                Str(p + "section.trailing_edge") == "closed");
+    prop.Validate();
+    return prop;
+  }
+
+  FoilParams BuildFoil(const std::string& name) const {
+    const std::string f = "geometry.foil.";
+    FoilParams foil;
+    foil.name = name;
+    foil.span = Double(f + "span");
+    foil.chord = Double(f + "chord");
+    foil.planform = ParsePlanform(Str(f + "planform"), f + "planform");
+    foil.tip_cut = Double(f + "tip_cut");
+    foil.thickness_over_chord = Double(f + "thickness_over_chord");
+    foil.thickness = Double(f + "thickness");
+    foil.camber_over_chord = Double(f + "camber_over_chord");
+    foil.twist_deg = Double(f + "twist_deg");
+    foil.section = SectionShape(ParseThicknessForm(Str(f + "section.thickness"), f + "section.thickness"),
+                                ParseMeanlineForm(Str(f + "section.meanline"), f + "section.meanline"),
+                                Str(f + "section.trailing_edge") == "closed");
+    foil.Validate();
+    return foil;
+  }
+
+  MeshOptions BuildMesh() const {
+    MeshOptions m;
+    m.chordwise_panels = Int("mesh.chordwise_panels");
+    m.spanwise_panels = Int("mesh.spanwise_panels");
+    m.chordwise_spacing = ParseSpacing(Str("mesh.chordwise_spacing"), "mesh.chordwise_spacing");
+    m.spanwise_spacing = ParseSpacing(Str("mesh.spanwise_spacing"), "mesh.spanwise_spacing");
+    m.root_cap = Bool("mesh.root_cap");
+    m.wake.enabled = Bool("mesh.wake.enabled");
+    m.wake.revolutions = Double("mesh.wake.revolutions");
+    m.wake.panel_angle_deg = Double("mesh.wake.panel_angle_deg");
+    m.wake.pitch = Str("mesh.wake.pitch");
+    m.wake.pitch_over_D = Double("mesh.wake.pitch_over_D");
+    for (auto [key, dest] : {std::pair{"mesh.wake.table_r_over_R", &m.wake.table_r_over_R},
+                             std::pair{"mesh.wake.table_pitch_over_D", &m.wake.table_pitch_over_D}})
+      if (Has(key))
+        for (const auto& item : values_.at(key)) dest->push_back(*ParseDoubleText(item.as<std::string>()));
+    m.hub.enabled = Bool("mesh.hub.enabled");
+    m.hub.upstream_over_D = Double("mesh.hub.upstream_over_D");
+    m.hub.downstream_over_D = Double("mesh.hub.downstream_over_D");
+    m.hub.nose_over_D = Double("mesh.hub.nose_over_D");
+    m.hub.circumferential_panels = Int("mesh.hub.circumferential_panels");
+    m.hub.upstream_panels = Int("mesh.hub.upstream_panels");
+    m.hub.downstream_panels = Int("mesh.hub.downstream_panels");
+    m.fe_element = ParseFeElement(Str("mesh.fe.element"), "mesh.fe.element");
+    m.fe_layers = Int("mesh.fe.layers");
+    m.Validate();
+    return m;
+  }
+
+  // --- the resolved configuration -------------------------------------------------------------
+  YAML::Node Resolve(const RunConfig& cfg) const {
+    YAML::Node out(YAML::NodeType::Map);
+    const bool propeller = cfg.geometry_kind == GeometryKind::kPropeller;
+    for (const KeySpec& k : Schema()) {
+      if (StartsWith(k.path, propeller ? "geometry.foil." : "geometry.propeller.")) continue;
+      if (k.path == kDistributionsFile) continue;  // the tables are written inline instead
+      if (StartsWith(k.path, "mesh.wake.table_") && !Has(k.path)) continue;  // optional, no default
+      YAML::Node value;
+      if (k.type == KeyType::kDoubleList) {
+        value = YAML::Node(YAML::NodeType::Sequence);
+        if (StartsWith(k.path, "mesh.wake.")) {  // optional wake pitch table
+          if (Has(k.path))
+            for (const auto& item : values_.at(k.path)) value.push_back(item.as<std::string>());
+        } else {
+          for (const std::string& s : tables_.text.at(LastComponent(k.path))) value.push_back(s);
+        }
+        value.SetStyle(YAML::EmitterStyle::Flow);
+      } else if (k.path == "case.name") {
+        value = cfg.name;
+      } else {
+        value = Text(k.path);
+      }
+      YAML::Node cur = out;
+      const std::vector<std::string> comps = SplitPath(k.path);
+      for (std::size_t i = 0; i + 1 < comps.size(); ++i) {
+        YAML::Node next = cur[comps[i]];
+        cur.reset(next);
+      }
+      cur[comps.back()] = value;
+    }
+    return out;
+  }
+
+  std::filesystem::path file_;
+  YAML::Node root_;
+  std::map<std::string, YAML::Node> values_;     // leaf keys present in the file
+  std::map<std::string, YAML::Mark> key_marks_;  // every key present (leaves and sections)
+  GeometryKind kind_ = GeometryKind::kPropeller;
+  std::filesystem::path csv_;
+  std::vector<int> csv_lines_;
+  Tables tables_;
+};
+
+std::string FormatWhat(const std::filesystem::path& file, int line, int column, const std::string& key,
+                       const std::string& message) {
+  std::ostringstream os;
+  os << file.string();
+  if (line > 0) {
+    os << ':' << line;
+    if (column > 0) os << ':' << column;
+  }
+  os << ": ";
+  if (!key.empty()) os << "key '" << key << "': ";
+  os << message;
+  return os.str();
+}
+
+}  // namespace
+
+ConfigError::ConfigError(std::filesystem::path file, int line, int column, std::string key, std::string message)
+    : std::runtime_error(FormatWhat(file, line, column, key, message)),
+      file_(std::move(file)),
+      line_(line),
+      column_(column),
+      key_(std::move(key)),
+      message_(std::move(message)) {}
+
+RunConfig LoadRunConfig(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path, 0, 0, "", "cannot open the case file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return LoadRunConfigFromString(text.str(), path);
+}
+
+RunConfig LoadRunConfigFromString(const std::string& yaml, const std::filesystem::path& source) {
+  return Loader(yaml, source).Load();
+}
+
+ConfigError LocateInputError(const RunConfig& config, const InputError& error) {
+  auto [raw, index] = SplitIndex(error.key());
+  const std::string path = ToSchemaPath(raw, config.geometry_kind);
+  return Locator(config.source, config.document, config.distributions_file, config.distributions_file_lines)
+      .Error(path, index, error.what());
+}
+
+std::string ResolvedYaml(const RunConfig& config) {
+  YAML::Emitter em;
+  em.SetIndent(2);
+  em << config.resolved;
+  std::ostringstream os;
+  os << "# hydroflex " << HF_VERSION << ": resolved configuration of " << config.source.string() << "\n"
+     << "# Every key of the schema that applies to this case, with its default filled in\n"
+     << "# (hydroflex schema lists them). Runnable as it stands: hydroflex run config.resolved.yaml\n"
+     << em.c_str() << "\n";
+  return os.str();
+}
+
+}  // namespace hf

@@ -1,0 +1,367 @@
+#include "studies/config/schema.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "parametrization/geometry/blade_geometry.hpp"
+#include "parametrization/meshing/mesh_options.hpp"
+#include "studies/config/enum_names.hpp"
+#include "studies/config/run_config.hpp"
+
+namespace hf {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string Num(double v) { return FormatNumber(v); }
+
+std::string Bool(bool b) { return b ? "true" : "false"; }
+
+Bound Incl(double v) { return {v, true}; }
+Bound Excl(double v) { return {v, false}; }
+
+/// Builder of one entry, so the table below reads as one line per key.
+struct K {
+  KeySpec s;
+  K(std::string path, KeyType type, std::string description) {
+    s.path = std::move(path);
+    s.type = type;
+    s.description = std::move(description);
+  }
+  K& Def(std::string d) { s.default_value = std::move(d); return *this; }
+  K& Note(std::string n) { s.default_note = std::move(n); return *this; }
+  K& Req() { s.required = true; return *this; }
+  K& Units(std::string u) { s.units = std::move(u); return *this; }
+  K& Min(Bound b) { s.min = b; return *this; }
+  K& Max(Bound b) { s.max = b; return *this; }
+  K& MinKey(std::string k) { s.min_key = std::move(k); return *this; }
+  K& Even() { s.even = true; return *this; }
+  K& Allowed(std::vector<std::string> a) { s.allowed = std::move(a); return *this; }
+  operator KeySpec() const { return s; }  // NOLINT: builder
+};
+
+std::vector<KeySpec> BuildSchema() {
+  const PropellerParams prop;
+  const FoilParams foil;
+  const MeshOptions mesh;
+  const MaterialConfig material;
+  const OutputConfig output;
+  using T = KeyType;
+  const std::string p = "geometry.propeller.";
+  const std::string f = "geometry.foil.";
+  std::vector<KeySpec> s = {
+      K("case.name", T::kString, "name of the case; the default output folder is results/<name>/")
+          .Note("file stem"),
+      K("case.analysis", T::kEnum, "what `hydroflex run` computes")
+          .Def("mesh")
+          .Allowed(AnalysisNames()),
+      K("geometry.kind", T::kEnum, "propeller (geometry.propeller.*) or cantilever foil/plate (geometry.foil.*)")
+          .Req()
+          .Allowed({"propeller", "foil"}),
+      // --- propeller --------------------------------------------------------------------------
+      K(p + "blades", T::kInt, "number of blades Z").Def(std::to_string(prop.blades)).Units("-")
+          .Min(Incl(1)).Max(Incl(12)),
+      K(p + "diameter", T::kDouble, "propeller diameter D").Def(Num(prop.diameter)).Units("m")
+          .Min(Excl(0)).Max(Excl(kInf)),
+      K(p + "hub_ratio", T::kDouble, "hub radius over tip radius r_h/R (first section)")
+          .Def(Num(prop.hub_ratio)).Units("-").Min(Excl(0)).Max(Excl(0.6)),
+      K(p + "tip_cut", T::kDouble, "r/R of the last section (the blade is cut there when its tip chord vanishes)")
+          .Def(Num(prop.tip_cut)).Units("-").MinKey(p + "hub_ratio").Min(Excl(0)).Max(Incl(1)),
+      K(p + "interpolation", T::kEnum, "interpolant of the radial distributions over r/R")
+          .Def("cubic").Allowed(DistributionKindNames()),
+      K(p + "thickness_reference", T::kEnum, "distributions.thickness is t0/c (chord) or t0/D (diameter)")
+          .Def(prop.thickness_over_diameter ? "diameter" : "chord").Allowed({"chord", "diameter"}),
+      K(p + "section.thickness", T::kEnum, "thickness form of the sections")
+          .Def(ThicknessFormName(prop.section.thickness_form())).Allowed(ThicknessFormNames()),
+      K(p + "section.meanline", T::kEnum, "mean line of the sections")
+          .Def(MeanlineFormName(prop.section.meanline_form())).Allowed(MeanlineFormNames()),
+      K(p + "section.trailing_edge", T::kEnum, "closed: thickness removed at the TE (sharp, needed by the wake); blunt: open TE")
+          .Def(prop.section.closed_trailing_edge() ? "closed" : "blunt").Allowed({"closed", "blunt"}),
+      K(p + "distributions.r_over_R", T::kDoubleList, "stations r/R of the radial tables, strictly increasing")
+          .Req().Units("-").Min(Incl(0)).Max(Incl(1)),
+      K(p + "distributions.chord_over_D", T::kDoubleList, "chord c/D at each station (0 allowed at the tip only)")
+          .Req().Units("-").Min(Incl(0)),
+      K(p + "distributions.pitch_over_D", T::kDoubleList, "nose-tail pitch P/D at each station").Req().Units("-"),
+      K(p + "distributions.skew_deg", T::kDoubleList, "skew angle of the mid-chord point, positive skewed back")
+          .Note("zeros").Units("deg"),
+      K(p + "distributions.rake_over_D", T::kDoubleList, "rake x_m/D of the mid-chord point, positive downstream")
+          .Note("zeros").Units("-"),
+      K(p + "distributions.camber_over_c", T::kDoubleList, "maximum camber f0/c at each station")
+          .Note("zeros").Units("-"),
+      K(p + "distributions.thickness", T::kDoubleList, "maximum thickness t0/c or t0/D (see thickness_reference)")
+          .Req().Units("-").Min(Incl(0)),
+      K(p + "distributions_file", T::kString,
+        "CSV of the distributions, relative to the case file (columns r_R,c_D,P_D,skew_deg,rake_D,tmax_c|tmax_D,fmax_c; '#' comments); excludes the inline lists")
+          .Note("none"),
+      // --- foil -------------------------------------------------------------------------------
+      K(f + "span", T::kDouble, "span from the clamped root to the tip").Def(Num(foil.span)).Units("m")
+          .Min(Excl(0)).Max(Excl(kInf)),
+      K(f + "chord", T::kDouble, "root chord").Def(Num(foil.chord)).Units("m").Min(Excl(0)).Max(Excl(kInf)),
+      K(f + "planform", T::kEnum, "chord distribution over the span")
+          .Def(PlanformName(foil.planform)).Allowed(PlanformNames()),
+      K(f + "tip_cut", T::kDouble, "y/span of the last section (elliptic planform: < 1)")
+          .Def(Num(foil.tip_cut)).Units("-").Min(Excl(0)).Max(Incl(1)),
+      K(f + "thickness_over_chord", T::kDouble, "maximum thickness t0/c (ignored when thickness > 0)")
+          .Def(Num(foil.thickness_over_chord)).Units("-").Min(Incl(0)).Max(Excl(kInf)),
+      K(f + "thickness", T::kDouble, "absolute maximum thickness t0 (plates); 0 = use thickness_over_chord")
+          .Def(Num(foil.thickness)).Units("m").Min(Incl(0)).Max(Excl(kInf)),
+      K(f + "camber_over_chord", T::kDouble, "maximum camber f0/c").Def(Num(foil.camber_over_chord)).Units("-")
+          .Min(Excl(-1)).Max(Excl(1)),
+      K(f + "twist_deg", T::kDouble, "linear pre-twist about the mid-chord line at the tip, positive raises the LE")
+          .Def(Num(foil.twist_deg)).Units("deg").Min(Incl(-90)).Max(Incl(90)),
+      K(f + "section.thickness", T::kEnum, "thickness form of the sections")
+          .Def(ThicknessFormName(foil.section.thickness_form())).Allowed(ThicknessFormNames()),
+      K(f + "section.meanline", T::kEnum, "mean line of the sections")
+          .Def(MeanlineFormName(foil.section.meanline_form())).Allowed(MeanlineFormNames()),
+      K(f + "section.trailing_edge", T::kEnum, "closed: thickness removed at the TE; blunt: open TE")
+          .Def(foil.section.closed_trailing_edge() ? "closed" : "blunt").Allowed({"closed", "blunt"}),
+      // --- mesh -------------------------------------------------------------------------------
+      K("mesh.chordwise_panels", T::kInt, "NC: BEM panels around a section (NC/2 per side; NC/2 solid elements chordwise)")
+          .Def(std::to_string(mesh.chordwise_panels)).Units("-").Even().Min(Incl(4)),
+      K("mesh.spanwise_panels", T::kInt, "MR: spanwise strips (= solid elements along the span)")
+          .Def(std::to_string(mesh.spanwise_panels)).Units("-").Min(Incl(1)),
+      K("mesh.chordwise_spacing", T::kEnum, "chordwise stations: cosine clusters at LE and TE")
+          .Def(SpacingName(mesh.chordwise_spacing)).Allowed({"cosine", "uniform"}),
+      K("mesh.spanwise_spacing", T::kEnum, "spanwise rows (half_cosine_tip clusters at the tip)")
+          .Def(SpacingName(mesh.spanwise_spacing)).Allowed(SpacingNames()),
+      K("mesh.root_cap", T::kBool, "close the root section with panels (when there is no hub)")
+          .Def(Bool(mesh.root_cap)),
+      K("mesh.wake.enabled", T::kBool, "helical trailing wake (propellers with a sharp TE)").Def(Bool(mesh.wake.enabled)),
+      K("mesh.wake.revolutions", T::kDouble, "wake length").Def(Num(mesh.wake.revolutions)).Units("rev")
+          .Min(Excl(0)).Max(Incl(20)),
+      K("mesh.wake.panel_angle_deg", T::kDouble, "angular length of one wake panel")
+          .Def(Num(mesh.wake.panel_angle_deg)).Units("deg").Min(Incl(0.5)).Max(Incl(30)),
+      K("mesh.wake.pitch", T::kEnum,
+        "wake pitch: the local blade pitch (geometric), pitch_over_D everywhere (constant), or a per-radius table")
+          .Def(mesh.wake.pitch).Allowed({"geometric", "constant", "table"}),
+      K("mesh.wake.table_r_over_R", T::kDoubleList, "radii r/R of the wake pitch table (pitch: table)")
+          .Note("none").Units("-"),
+      K("mesh.wake.table_pitch_over_D", T::kDoubleList, "wake pitch P_w/D at table_r_over_R (pitch: table)")
+          .Note("none").Units("-").Min(Excl(0)),
+      K("mesh.wake.pitch_over_D", T::kDouble, "wake pitch P/D when pitch is constant")
+          .Def(Num(mesh.wake.pitch_over_D)).Units("-").Min(Excl(0)).Max(Excl(kInf)),
+      K("mesh.hub.enabled", T::kBool, "hub panels (cylinder with elliptic end closures); disables the root cap")
+          .Def(Bool(mesh.hub.enabled)),
+      K("mesh.hub.upstream_over_D", T::kDouble, "hub length upstream of the blade LE")
+          .Def(Num(mesh.hub.upstream_over_D)).Units("D").Min(Incl(0)).Max(Excl(kInf)),
+      K("mesh.hub.downstream_over_D", T::kDouble, "hub length downstream of the blade TE")
+          .Def(Num(mesh.hub.downstream_over_D)).Units("D").Min(Incl(0)).Max(Excl(kInf)),
+      K("mesh.hub.nose_over_D", T::kDouble, "axial length of each elliptic end closure")
+          .Def(Num(mesh.hub.nose_over_D)).Units("D").Min(Excl(0)).Max(Excl(kInf)),
+      K("mesh.hub.circumferential_panels", T::kInt, "hub panels around between two blades")
+          .Def(std::to_string(mesh.hub.circumferential_panels)).Units("-").Min(Incl(1)),
+      K("mesh.hub.upstream_panels", T::kInt, "hub panels along the upstream part")
+          .Def(std::to_string(mesh.hub.upstream_panels)).Units("-").Min(Incl(1)),
+      K("mesh.hub.downstream_panels", T::kInt, "hub panels along the downstream part")
+          .Def(std::to_string(mesh.hub.downstream_panels)).Units("-").Min(Incl(1)),
+      K("mesh.fe.element", T::kEnum, "solid element: hex20r (C3D20R), hex20 (C3D20), hex8 (C3D8), hex8i (C3D8I)")
+          .Def(FeElementName(mesh.fe_element)).Allowed(FeElementNames()),
+      K("mesh.fe.layers", T::kInt, "solid elements through the thickness").Def(std::to_string(mesh.fe_layers))
+          .Units("-").Min(Incl(1)).Max(Incl(8)),
+      // --- material, output -------------------------------------------------------------------
+      K("material.youngs_modulus", T::kDouble, "Young's modulus E (default: aluminium)")
+          .Def(Num(material.youngs_modulus)).Units("Pa").Min(Excl(0)).Max(Excl(kInf)),
+      K("material.poisson_ratio", T::kDouble, "Poisson's ratio nu").Def(Num(material.poisson_ratio)).Units("-")
+          .Min(Excl(-1)).Max(Excl(0.5)),
+      K("material.density", T::kDouble, "density rho_s").Def(Num(material.density)).Units("kg/m^3")
+          .Min(Excl(0)).Max(Excl(kInf)),
+      K("output.vtu", T::kBool, "write panels.vtu and solid.vtu").Def(Bool(output.vtu)),
+  };
+  return s;
+}
+
+struct Column {
+  std::string title;
+  std::vector<std::string> cells;
+  std::size_t width = 0;
+};
+
+std::vector<Column> Columns() {
+  std::vector<Column> c = {{"key", {}, 0},   {"type", {}, 0},  {"default", {}, 0},
+                           {"units", {}, 0}, {"range", {}, 0}, {"description", {}, 0}};
+  for (const KeySpec& k : Schema()) {
+    c[0].cells.push_back(k.path);
+    c[1].cells.push_back(ToString(k.type));
+    c[2].cells.push_back(k.DefaultText());
+    c[3].cells.push_back(k.units);
+    c[4].cells.push_back(k.RangeText());
+    c[5].cells.push_back(k.description);
+  }
+  for (Column& col : c) {
+    col.width = col.title.size();
+    for (const std::string& s : col.cells) col.width = std::max(col.width, s.size());
+  }
+  return c;
+}
+
+}  // namespace
+
+std::string FormatNumber(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[64];
+  auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+std::string ToString(KeyType t) {
+  switch (t) {
+    case KeyType::kInt: return "int";
+    case KeyType::kDouble: return "double";
+    case KeyType::kBool: return "bool";
+    case KeyType::kString: return "string";
+    case KeyType::kEnum: return "enum";
+    case KeyType::kDoubleList: return "list of doubles";
+  }
+  return "?";
+}
+
+std::string KeySpec::RangeText() const {
+  if (type == KeyType::kEnum) {
+    std::string s;
+    for (const std::string& a : allowed) s += (s.empty() ? "" : "|") + a;
+    return s;
+  }
+  std::string prefix = even ? "even" : "";
+  const bool has_lo = min.has_value() || !min_key.empty();
+  const bool has_hi = max.has_value();
+  if (!has_lo && !has_hi) return prefix;
+  std::string lo_text = !min_key.empty() ? min_key.substr(min_key.rfind('.') + 1) : Num(min->value);
+  const bool lo_incl = min_key.empty() && min->inclusive;
+  std::string body;
+  if (has_lo && has_hi) {
+    body = std::string(lo_incl ? "[" : "(") + lo_text + ", " + Num(max->value) +
+           (max->inclusive && !std::isinf(max->value) ? "]" : ")");
+  } else if (has_lo) {
+    body = std::string(lo_incl ? ">= " : "> ") + lo_text;
+  } else {
+    body = std::string(max->inclusive ? "<= " : "< ") + Num(max->value);
+  }
+  return prefix.empty() ? body : prefix + ", " + body;
+}
+
+std::string KeySpec::DefaultText() const {
+  if (required) return "(required)";
+  if (!default_note.empty()) return default_note;
+  return default_value;
+}
+
+bool KeySpec::InRange(double v) const {
+  if (std::isnan(v)) return false;
+  if (min && (min->inclusive ? v < min->value : v <= min->value)) return false;
+  if (max && (max->inclusive ? v > max->value : v >= max->value)) return false;
+  return true;
+}
+
+const std::vector<KeySpec>& Schema() {
+  static const std::vector<KeySpec> schema = BuildSchema();
+  return schema;
+}
+
+const KeySpec* FindKey(std::string_view path) {
+  for (const KeySpec& k : Schema()) {
+    if (k.path == path) return &k;
+  }
+  return nullptr;
+}
+
+bool IsSection(std::string_view path) {
+  if (path.empty()) return true;
+  for (const KeySpec& k : Schema()) {
+    if (k.path.size() > path.size() && k.path.compare(0, path.size(), path) == 0 &&
+        k.path[path.size()] == '.') {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::vector<std::string> ChildNames(std::string_view path) {
+  std::vector<std::string> names;
+  const std::string prefix = path.empty() ? std::string() : std::string(path) + ".";
+  for (const KeySpec& k : Schema()) {
+    if (k.path.compare(0, prefix.size(), prefix) != 0) continue;
+    std::string rest = k.path.substr(prefix.size());
+    std::string child = rest.substr(0, rest.find('.'));
+    if (std::find(names.begin(), names.end(), child) == names.end()) names.push_back(child);
+  }
+  return names;
+}
+
+int EditDistance(std::string_view a, std::string_view b) {
+  std::vector<int> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = static_cast<int>(j);
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = static_cast<int>(i);
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const int sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string SchemaTable() {
+  const std::vector<Column> cols = Columns();
+  std::ostringstream os;
+  auto row = [&](auto cell) {
+    std::string line;
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+      std::string s = cell(c);
+      if (c + 1 < cols.size()) s.resize(cols[c].width, ' ');
+      line += s;
+      if (c + 1 < cols.size()) line += "  ";
+    }
+    os << line << '\n';
+  };
+  row([&](std::size_t c) { return cols[c].title; });
+  row([&](std::size_t c) { return std::string(cols[c].width, '-'); });
+  for (std::size_t r = 0; r < cols[0].cells.size(); ++r) {
+    row([&](std::size_t c) { return cols[c].cells[r]; });
+  }
+  return os.str();
+}
+
+std::string SchemaMarkdown() {
+  const std::vector<Column> cols = Columns();
+  auto escape = [](const std::string& s) {
+    std::string out;
+    for (char ch : s) {
+      if (ch == '|') {
+        out += "\\|";
+      } else if (ch == '<') {
+        out += "&lt;";
+      } else if (ch == '>') {
+        out += "&gt;";
+      } else {
+        out += ch;
+      }
+    }
+    return out;
+  };
+  std::ostringstream os;
+  os << "<!-- Generated by `hydroflex schema --markdown` from studies/config/schema.cpp. Do not edit. -->\n\n";
+  os << "|";
+  for (const Column& c : cols) os << ' ' << c.title << " |";
+  os << "\n|";
+  for (std::size_t c = 0; c < cols.size(); ++c) os << "---|";
+  os << '\n';
+  for (std::size_t r = 0; r < cols[0].cells.size(); ++r) {
+    os << "|";
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+      const std::string& cell = cols[c].cells[r];
+      if (c == 0 && !cell.empty()) {
+        os << " `" << cell << "` |";
+      } else {
+        os << ' ' << escape(cell) << " |";
+      }
+    }
+    os << '\n';
+  }
+  return os.str();
+}
+
+}  // namespace hf

@@ -1,0 +1,86 @@
+/// \file schema.hpp
+/// \brief The one table of every key a hydroflex case file may hold (STYLE.md convention 13).
+///
+/// Each key has a dotted path ("mesh.fe.layers"), a type, a default, units, an allowed range and a
+/// one-line description. The loader (load.hpp) walks a YAML document against this table: a key not in
+/// it is an error (with the closest allowed key suggested), and every value is checked for its type
+/// and range before the parametrization structs see it. `hydroflex schema [--markdown]` prints the
+/// table; nothing else documents the keys, so the documentation cannot drift from the code.
+///
+/// Defaults are taken from the in-class defaults of the parametrization structs (PropellerParams,
+/// FoilParams, MeshOptions) when the table is built, so they have a single source.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace hf {
+
+/// Value type of a schema key.
+enum class KeyType { kInt, kDouble, kBool, kString, kEnum, kDoubleList };
+
+/// Name of a key type as printed by `hydroflex schema` ("int", "double", "bool", "string", "enum",
+/// "list of doubles").
+std::string ToString(KeyType t);
+
+/// One bound of an allowed interval.
+struct Bound {
+  double value = 0.0;
+  bool inclusive = true;
+};
+
+/// Specification of one key of the case file.
+struct KeySpec {
+  std::string path;                  ///< dotted key path, e.g. "geometry.propeller.blades"
+  KeyType type = KeyType::kDouble;
+  /// Default as YAML text ("40", "cosine", "true"); empty when the key is required or its default
+  /// is derived (see default_note).
+  std::string default_value;
+  /// Human wording of a derived default ("file stem", "zeros", "none"); printed instead of
+  /// default_value when set.
+  std::string default_note;
+  bool required = false;             ///< required (within its geometry.kind branch)
+  std::string units;                 ///< SI units or "-" for dimensionless, "" for none
+  std::optional<Bound> min;          ///< lower bound (numbers; list elements for lists)
+  std::optional<Bound> max;          ///< upper bound
+  /// Key whose value is the lower bound instead of `min` (e.g. tip_cut > hub_ratio); "" for none.
+  std::string min_key;
+  bool even = false;                 ///< integers: must be even
+  std::vector<std::string> allowed;  ///< enum: the allowed strings
+  std::string description;           ///< one line
+
+  /// The allowed range as text: "[1, 12]", "(0, inf)", "even, >= 4", "(hub_ratio, 1]", or the enum
+  /// values joined by '|'. Empty when unrestricted.
+  std::string RangeText() const;
+  /// The default as printed ("40", "cosine", "(required)", "file stem").
+  std::string DefaultText() const;
+  /// True when `v` lies in [min, max] (the min_key bound is not checked here).
+  bool InRange(double v) const;
+};
+
+/// The schema: every key, in the order the documentation prints them.
+const std::vector<KeySpec>& Schema();
+
+/// The key with this exact dotted path, or nullptr.
+const KeySpec* FindKey(std::string_view path);
+
+/// True when `path` names a section (a mapping) of the schema, e.g. "mesh.wake"; "" is the root.
+bool IsSection(std::string_view path);
+
+/// Names (last path component) of the keys and sections directly below section `path`.
+std::vector<std::string> ChildNames(std::string_view path);
+
+/// Shortest text that reads back as exactly `v` ("0.3048", "7.5e+10", "inf").
+std::string FormatNumber(double v);
+
+/// Levenshtein edit distance between two strings (insertions, deletions, substitutions).
+int EditDistance(std::string_view a, std::string_view b);
+
+/// The schema as an aligned plain-text table (hydroflex schema).
+std::string SchemaTable();
+/// The schema as a GitHub Markdown table (hydroflex schema --markdown, docs/config.md).
+std::string SchemaMarkdown();
+
+}  // namespace hf

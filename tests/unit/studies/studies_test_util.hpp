@@ -1,0 +1,101 @@
+/// \file studies_test_util.hpp
+/// \brief Helpers of the studies tests: temporary case files and line lookup.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+namespace hf::test {
+
+/// A fresh, empty temporary directory named after the running test; removed on destruction.
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = std::filesystem::temp_directory_path() /
+            ("hf_studies_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
+             std::to_string(::getpid()));
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  /// Writes `text` to <dir>/<name> and returns its path.
+  std::filesystem::path Write(const std::string& name, const std::string& text) const {
+    const auto p = path_ / name;
+    std::ofstream(p) << text;
+    return p;
+  }
+
+ private:
+  std::filesystem::path path_;
+};
+
+/// 1-based line of the first occurrence of `needle` in `text` (0 if absent).
+inline int LineOf(const std::string& text, const std::string& needle) {
+  const auto pos = text.find(needle);
+  if (pos == std::string::npos) return 0;
+  int line = 1;
+  for (std::size_t i = 0; i < pos; ++i) line += text[i] == '\n';
+  return line;
+}
+
+/// 1-based column of the first occurrence of `needle` in `text` (0 if absent).
+inline int ColumnOf(const std::string& text, const std::string& needle) {
+  const auto pos = text.find(needle);
+  if (pos == std::string::npos) return 0;
+  const auto nl = text.rfind('\n', pos);
+  return static_cast<int>(nl == std::string::npos ? pos + 1 : pos - nl);
+}
+
+/// `text` with the first occurrence of `from` replaced by `to` (the test fails if absent).
+inline std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const auto pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << "fixture does not contain '" << from << "'";
+  if (pos != std::string::npos) text.replace(pos, from.size(), to);
+  return text;
+}
+
+/// A small valid propeller case (5 stations, finite tip chord).
+inline const std::string kPropellerCase = R"(# small propeller used by the studies tests
+case:
+  name: small_prop
+geometry:
+  kind: propeller
+  propeller:
+    blades: 3
+    diameter: 0.3
+    hub_ratio: 0.2
+    distributions:
+      r_over_R:     [0.2, 0.4, 0.6, 0.8, 1.0]
+      chord_over_D: [0.30, 0.40, 0.45, 0.40, 0.20]
+      pitch_over_D: [1.0, 1.0, 1.0, 1.0, 1.0]
+      thickness:    [0.20, 0.12, 0.08, 0.05, 0.04]
+mesh:
+  chordwise_panels: 12
+  spanwise_panels: 6
+)";
+
+/// A small valid foil case.
+inline const std::string kFoilCase = R"(# small foil used by the studies tests
+geometry:
+  kind: foil
+  foil:
+    span: 0.5
+    chord: 0.125
+    thickness: 0.00625
+mesh:
+  chordwise_panels: 12
+  spanwise_panels: 6
+)";
+
+}  // namespace hf::test
