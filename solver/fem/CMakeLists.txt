@@ -1,0 +1,15 @@
+# hf_fem: structural solver (solid elements, assembly, static, stress, modal, HHT-alpha).
+add_library(hf_fem
+  assembler.cpp
+  box_mesh.cpp
+  cholmod_llt.cpp
+  element.cpp
+  hht.cpp
+  material.cpp
+  modal.cpp
+  static_solver.cpp
+  stress.cpp
+)
+add_library(hf::fem ALIAS hf_fem)
+target_link_libraries(hf_fem PUBLIC hf_param CHOLMOD::CHOLMOD Spectra::Spectra OpenMP::OpenMP_CXX)
+hf_set_warnings(hf_fem)

@@ -1,0 +1,55 @@
+/// \file cholmod_llt.hpp
+/// \brief Thin wrapper around CHOLMOD's sparse Cholesky factorisation A = L L^T (STYLE.md
+/// convention 5): every CHOLMOD status is translated into an hf::Status, CHOLMOD's own printing is
+/// silenced, the symbolic analysis is done once per pattern and reused for new values.
+#pragma once
+
+#include <Eigen/SparseCore>
+#include <memory>
+
+#include "parametrization/core/status.hpp"
+
+namespace hf {
+
+/// Column-major sparse matrix of the FE solver.
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+/// Supernodal (or simplicial, CHOLMOD's choice) LL^T of a symmetric positive definite matrix; only
+/// the lower triangle of A is read. Not copyable; movable.
+class CholmodLlt {
+ public:
+  CholmodLlt();
+  ~CholmodLlt();
+  CholmodLlt(const CholmodLlt&) = delete;
+  CholmodLlt& operator=(const CholmodLlt&) = delete;
+  CholmodLlt(CholmodLlt&&) noexcept;
+  CholmodLlt& operator=(CholmodLlt&&) noexcept;
+
+  /// Symbolic analysis (fill-reducing ordering) of the pattern of A (square, compressed).
+  Status Analyze(const SparseMatrix& A);
+  /// Numeric factorisation of A (same pattern as the last Analyze; analyses first if none).
+  /// kNotPositiveDefinite when a pivot is not positive, with the failing column in the message;
+  /// kSingular when min diag(L) / max diag(L) < `min_rcond` (numerically singular).
+  Status Factorize(const SparseMatrix& A, double min_rcond = 1e-12);
+  /// Analyze + Factorize.
+  Status Compute(const SparseMatrix& A, double min_rcond = 1e-12) {
+    Status s = Analyze(A);
+    return s.ok() ? Factorize(A, min_rcond) : s;
+  }
+  /// Solves A x = b with the current factor (x and b of length n; may not alias).
+  void Solve(const double* b, double* x) const;
+  Eigen::VectorXd Solve(const Eigen::VectorXd& b) const;
+
+  bool factorized() const;
+  int rows() const { return n_; }
+  /// CHOLMOD's reciprocal condition estimate min diag(L) / max diag(L) of the last factorisation.
+  double rcond() const { return rcond_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  int n_ = 0;
+  double rcond_ = 0.0;
+};
+
+}  // namespace hf

@@ -1,0 +1,51 @@
+/// \file material.hpp
+/// \brief Constitutive models of the structural solver, kept apart from the elements
+/// (STYLE.md convention 7): an element only asks for the 6x6 elasticity matrix and the density.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+
+namespace hf {
+
+/// 6x6 matrix in Voigt order [exx eyy ezz gxy gyz gzx] (engineering shear strains).
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+/// Stress or strain in Voigt order [xx yy zz xy yz zx].
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+/// Linear elastic material: \f$\sigma = D \varepsilon\f$ (Voigt, engineering shear strains).
+/// An orthotropic (composite) material is a new subclass; elements are not touched.
+class Material {
+ public:
+  virtual ~Material() = default;
+  /// Elasticity matrix D [Pa] in the global frame (symmetric positive definite).
+  virtual Matrix6d Elasticity() const = 0;
+  /// Mass density rho [kg/m^3].
+  virtual double Density() const = 0;
+};
+
+/// Isotropic linear elastic material (Hooke's law with Lame constants
+/// \f$\lambda = E\nu/((1+\nu)(1-2\nu))\f$, \f$\mu = E/(2(1+\nu))\f$).
+class IsotropicMaterial final : public Material {
+ public:
+  /// \param youngs_modulus E [Pa], E > 0 (key "material.youngs_modulus").
+  /// \param poisson_ratio nu [-], -1 < nu < 0.5 (key "material.poisson_ratio").
+  /// \param density rho [kg/m^3], rho > 0 (key "material.density").
+  /// \throws hf::InputError naming the key and the allowed range on a bad value.
+  IsotropicMaterial(double youngs_modulus, double poisson_ratio, double density);
+
+  Matrix6d Elasticity() const override { return D_; }
+  double Density() const override { return density_; }
+  double YoungsModulus() const { return youngs_modulus_; }
+  double PoissonRatio() const { return poisson_ratio_; }
+  /// Shear modulus G = E / (2 (1 + nu)) [Pa].
+  double ShearModulus() const { return youngs_modulus_ / (2.0 * (1.0 + poisson_ratio_)); }
+
+ private:
+  double youngs_modulus_;
+  double poisson_ratio_;
+  double density_;
+  Matrix6d D_;
+};
+
+}  // namespace hf
