@@ -199,7 +199,7 @@ double SectionShape::CamberSlope(double x, double fc) const {
       if (fc == 0.0) return 0.0;
       const double R = std::abs((0.25 + fc * fc) / (2.0 * fc));
       const double d = x - 0.5;
-      return std::copysign(-d / std::sqrt(R * R - d * d), fc);
+      return (fc < 0 ? -1.0 : 1.0) * (-d / std::sqrt(R * R - d * d));
     }
     case MeanlineForm::kNone: return 0.0;
   }

@@ -27,10 +27,10 @@ enum class PanelSide : int { kFace = 0, kBack = 1, kEdge = 2, kCap = 3, kHub = 4
 
 struct Panel {
   std::array<int, 4> nodes{};  ///< corner node ids (a collapsed edge repeats a node)
-  Vec3 centroid;               ///< control point: mean of the four corners [m]
-  Vec3 normal;                 ///< unit normal into the fluid
-  Vec3 tangent_chord;          ///< unit tangent along the ring direction (k increasing)
-  Vec3 tangent_span;           ///< unit tangent along j increasing
+  Vec3 centroid = Vec3::Zero(); ///< control point: mean of the four corners [m]
+  Vec3 normal = Vec3::Zero();   ///< unit normal into the fluid
+  Vec3 tangent_chord = Vec3::Zero();  ///< unit tangent along the ring direction (k increasing)
+  Vec3 tangent_span = Vec3::Zero();   ///< unit tangent along j increasing
   double area = 0.0;           ///< [m^2]
   PanelKind kind = PanelKind::kBlade;
   PanelSide side = PanelSide::kFace;

@@ -120,6 +120,14 @@ TEST(Section, OtherForms) {
     const double y = arc.CamberHeight(x, f);
     EXPECT_NEAR(std::hypot(x - 0.5, y - (f - R)), R, 1e-14);
   }
+  for (double fs : {f, -f})  // slope vs central differences of the height, both camber signs
+    for (double x : {0.05, 0.3, 0.5, 0.9}) {
+      EXPECT_NEAR(arc.CamberSlope(x, fs), (arc.CamberHeight(x + 1e-6, fs) - arc.CamberHeight(x - 1e-6, fs)) / 2e-6, 1e-8);
+      EXPECT_NEAR(n4.CamberSlope(x, fs), (n4.CamberHeight(x + 1e-6, fs) - n4.CamberHeight(x - 1e-6, fs)) / 2e-6, 1e-8);
+    }
+  SectionShape a8(ThicknessForm::kNaca66TmbModified, MeanlineForm::kNacaA08);
+  for (double x : {0.05, 0.3, 0.5, 0.9})
+    EXPECT_NEAR(a8.CamberSlope(x, 0.02), (a8.CamberHeight(x + 1e-6, 0.02) - a8.CamberHeight(x - 1e-6, 0.02)) / 2e-6, 1e-8);
   EXPECT_FALSE(arc.closed_leading_edge());
   EXPECT_FALSE(arc.closed_trailing_edge());
   EXPECT_THROW(ParseThicknessForm("naca99", "k"), InputError);
