@@ -2,6 +2,7 @@
 # in core/, which every layer uses).
 add_library(hf_param
   core/atomic_file.cpp
+  core/quadrature.cpp
   geometry/interpolation.cpp
   geometry/section.cpp
   geometry/radial_distribution.cpp

@@ -8,7 +8,8 @@ cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config libeigen3-dev libsuitesparse-dev libspectra-dev
           libnlopt-cxx-dev libnlopt-dev coinor-libipopt-dev libyaml-cpp-dev libgtest-dev libgmock-dev
-          libbenchmark-dev libcli11-dev nlohmann-json3-dev python3 python3-matplotlib calculix-ccx)
+          libbenchmark-dev libcli11-dev nlohmann-json3-dev python3 python3-matplotlib calculix-ccx
+          libopenblas0-openmp)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "parametrization/core/error.hpp"
+#include "parametrization/core/quadrature.hpp"
 
 namespace hf {
 
@@ -146,30 +147,10 @@ void Wedge6Shape(const Eigen::Vector3d& p, Eigen::VectorXd& N, Eigen::MatrixXd& 
 }
 
 void GaussLegendre(int n, std::vector<double>& x, std::vector<double>& w) {
-  switch (n) {
-    case 1: x = {0.0}; w = {2.0}; return;
-    case 2: {
-      const double a = 1.0 / std::sqrt(3.0);
-      x = {-a, a};
-      w = {1.0, 1.0};
-      return;
-    }
-    case 3: {
-      const double a = std::sqrt(0.6);
-      x = {-a, 0.0, a};
-      w = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
-      return;
-    }
-    case 4: {
-      const double s = std::sqrt(6.0 / 5.0);
-      const double a = std::sqrt(3.0 / 7.0 - 2.0 / 7.0 * s), b = std::sqrt(3.0 / 7.0 + 2.0 / 7.0 * s);
-      const double wa = (18.0 + std::sqrt(30.0)) / 36.0, wb = (18.0 - std::sqrt(30.0)) / 36.0;
-      x = {-b, -a, a, b};
-      w = {wb, wa, wa, wb};
-      return;
-    }
-    default: HF_VERIFY(false, "Gauss-Legendre rule with " << n << " points is not available (1-4)");
-  }
+  HF_VERIFY(n >= 1, "Gauss-Legendre rule with " << n << " points");
+  GaussRule r = GaussLegendre(n);
+  x = std::move(r.x);
+  w = std::move(r.w);
 }
 
 std::vector<QuadPoint> HexGauss(int n) {

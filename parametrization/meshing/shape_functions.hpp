@@ -33,7 +33,7 @@ std::vector<QuadPoint> HexGauss(int n);
 /// Wedge rule: triangle rule with `tri_points` in {1, 3, 6, 7} (degree 1, 2, 4, 5) times Gauss with
 /// `line_points` in zeta. Triangle weights sum to 1/2.
 std::vector<QuadPoint> WedgeRule(int tri_points, int line_points);
-/// 1-D Gauss-Legendre points and weights on [-1, 1], n in [1, 4].
+/// 1-D Gauss-Legendre points and weights on [-1, 1], n >= 1 (see core/quadrature.hpp).
 void GaussLegendre(int n, std::vector<double>& x, std::vector<double>& w);
 
 }  // namespace hf

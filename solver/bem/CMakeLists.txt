@@ -1,0 +1,11 @@
+# hf_bem: potential-based (Morino) panel method: influence kernels, dense influence matrices,
+# closed-body solver (FORMULATION.md sections 1-2).
+add_library(hf_bem
+  body_meshes.cpp
+  closed_body.cpp
+  influence.cpp
+  kernels.cpp
+)
+add_library(hf::bem ALIAS hf_bem)
+target_link_libraries(hf_bem PUBLIC hf_param Eigen3::Eigen OpenMP::OpenMP_CXX)
+hf_set_warnings(hf_bem)

@@ -1,0 +1,36 @@
+/// \file body_meshes.hpp
+/// \brief Panel meshes of closed validation bodies (sphere, ellipsoid, prolate spheroid) for the
+/// closed-body BEM tests (VALIDATION.md H2-H4). Straight-edged quadrilaterals whose nodes lie on
+/// the exact surface; shared nodes (watertight); normals into the fluid (outward), corners
+/// counter-clockwise seen from outside. Panel kind is left at its default (kBlade); the strip and
+/// chord_index fields hold the panel's grid indices.
+#pragma once
+
+#include "parametrization/meshing/panel_mesh.hpp"
+
+namespace hf {
+
+/// How the cube faces are mapped onto the sphere.
+enum class CubeSphereMapping {
+  kEquidistant,  ///< uniform grid on each cube face, projected radially
+  kEquiangular,  ///< uniform in angle on each face (x = tan(pi/4 u)), more uniform panel sizes
+};
+
+/// Cube-sphere of radius `radius` [m] with n x n panels on each of the 6 faces (6 n^2 panels,
+/// 6 n^2 + 2 nodes). Requires n >= 1, radius > 0 (hf::InputError otherwise).
+PanelMesh MakeCubeSphereMesh(double radius, int n,
+                             CubeSphereMapping mapping = CubeSphereMapping::kEquiangular);
+
+/// Ellipsoid with semi-axes (a, b, c) along (x, y, z) [m]: the cube-sphere of unit radius
+/// stretched affinely, so nodes lie on the ellipsoid (panels are stretched with it).
+PanelMesh MakeEllipsoidCubeMesh(double a, double b, double c, int n,
+                                CubeSphereMapping mapping = CubeSphereMapping::kEquiangular);
+
+/// Spheroid of revolution about the x axis, semi-axis `a` along x and `b` radially [m], on a
+/// latitude-longitude grid in the parametric angle t: x = -a cos t, r = b sin t,
+/// t_i = pi i / n_axial (i = 0..n_axial; clustered towards the poles in x), n_circ meridians.
+/// The poles are single nodes; the panels touching them are triangles (collapsed edge).
+/// n_axial * n_circ panels. Requires n_axial >= 2, n_circ >= 3, a > 0, b > 0.
+PanelMesh MakeSpheroidMesh(double a, double b, int n_axial, int n_circ);
+
+}  // namespace hf
