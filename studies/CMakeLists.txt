@@ -14,11 +14,7 @@ target_compile_definitions(hf_config INTERFACE HF_HYDROFLEX_EXE="$<TARGET_FILE:h
 
 file(GLOB hydroflex_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(hydroflex ${hydroflex_sources})
-target_link_libraries(hydroflex PRIVATE hf_config CLI11::CLI11)
-if(TARGET hf_fem)
-  target_link_libraries(hydroflex PRIVATE hf_fem)
-  target_compile_definitions(hydroflex PRIVATE HF_WITH_FEM=1)
-endif()
+target_link_libraries(hydroflex PRIVATE hf_config hf_fem CLI11::CLI11)
 set_target_properties(hydroflex PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 hf_set_warnings(hydroflex)
 

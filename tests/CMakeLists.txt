@@ -23,7 +23,9 @@ function(hf_add_test_folder name folder)
   add_executable(${name} ${srcs})
   target_link_libraries(${name} PRIVATE hf_test_support ${ARG_LIBS} GTest::gtest_main)
   hf_set_warnings(${name})
-  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+  # ctest runs tests in parallel (-j2): one OpenMP/OpenBLAS thread per test avoids 2 x 2 busy-waiting
+  # threads on 2 cores (measured: 4 min instead of 9 s for the FEM verification set).
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 hf_add_test_folder(param_tests unit/parametrization LIBS hf_param LABEL unit)

@@ -38,6 +38,9 @@ struct SolidMesh {
   std::vector<Vec3> nodes;             ///< [m]
   std::vector<SolidElement> elements;
   std::vector<int> clamped_nodes;      ///< all nodes of the root section (eta = 0)
+  /// Surface parameters of each node: (x/c, eta, t) = chordwise and spanwise parameters of the
+  /// BladeSurface and the through-thickness fraction (0 = face, 1 = back, 0.5 on a closed LE/TE).
+  std::vector<Eigen::Vector3d> node_param;
   int bem_nodes = 0;                   ///< ids [0, bem_nodes) coincide with the BEM key-blade nodes
   int layers = 1;
   bool quadratic = true;

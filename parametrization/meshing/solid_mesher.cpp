@@ -39,11 +39,15 @@ class Lattice {
     // The outer corner nodes first, in BEM order: solid node id == BEM key-blade node id.
     out_.nodes.assign(pm.nodes.begin(), pm.nodes.begin() + pm.nodes_per_blade);
     out_.bem_nodes = pm.nodes_per_blade;
+    out_.node_param.resize(out_.nodes.size());
     for (int j = 0; j <= mr_; ++j)
       for (int i = 0; i <= n_; ++i)
         for (Side side : {Side::kFace, Side::kBack}) {
           const int id = pm.BladeNode(pm.RingIndex(side, i), j);
-          ids_[Index(2 * i, 2 * j, side == Side::kFace ? 0 : 2 * l_)] = id;
+          int c = side == Side::kFace ? 0 : 2 * l_;
+          out_.node_param[id] = Param(2 * i, 2 * j, c);
+          Canonical(2 * i, c);
+          ids_[Index(2 * i, 2 * j, c)] = id;
         }
   }
 
@@ -53,6 +57,7 @@ class Lattice {
     int& id = ids_[Index(a, b, c)];
     if (id < 0) {
       out_.nodes.push_back(Position(a, b, c));
+      out_.node_param.push_back(Param(a, b, c));
       id = static_cast<int>(out_.nodes.size()) - 1;
     }
     return id;
@@ -65,6 +70,13 @@ class Lattice {
   // A closed LE (a = 0) or TE (a = 2N) is one node through the thickness.
   void Canonical(int a, int& c) const {
     if ((a == 0 && s_.closed_leading_edge()) || (a == 2 * n_ && s_.closed_trailing_edge())) c = 0;
+  }
+  bool Collapsed(int a) const {
+    return (a == 0 && s_.closed_leading_edge()) || (a == 2 * n_ && s_.closed_trailing_edge());
+  }
+  Eigen::Vector3d Param(int a, int b, int c) const {
+    return {SpacingParameter(o_.chordwise_spacing, double(a) / (2 * n_)),
+            SpacingParameter(o_.spanwise_spacing, double(b) / (2 * mr_)), Collapsed(a) ? 0.5 : double(c) / (2 * l_)};
   }
   Vec3 Position(int a, int b, int c) const {
     const double x = SpacingParameter(o_.chordwise_spacing, double(a) / (2 * n_));

@@ -7,6 +7,7 @@ add_library(hf_fem
   hht.cpp
   material.cpp
   modal.cpp
+  rotation.cpp
   static_solver.cpp
   stress.cpp
 )

@@ -1,5 +1,8 @@
 #include "studies/app/commands.hpp"
 
+#include "studies/app/fem_analyses.hpp"
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -229,6 +232,9 @@ const std::map<std::string, AnalysisFunction>& Analyses() {
     std::map<std::string, AnalysisFunction> t;
     for (const std::string& name : AnalysisNames()) t[name] = nullptr;
     t["mesh"] = MeshAnalysis;
+    t["static"] = StaticAnalysis;
+    t["modal"] = ModalAnalysis;
+    t["campbell"] = CampbellAnalysis;
     return t;
   }();
   return table;
@@ -268,6 +274,7 @@ int RunCommand(const std::filesystem::path& case_file, const std::optional<std::
       WritePanelMeshVtu(dir / "panels.vtu", meshes.panels);
       WriteSolidMeshVtu(dir / "solid.vtu", meshes.solid);
     }
+    PrintMeshSummary(config, meshes, out);
     AnalysisContext ctx{config, meshes, dir, summary, out};
     const Status status = Analyses().at(config.analysis)(ctx);
     summary["status"] = std::string(StatusName(status.code));
@@ -276,9 +283,13 @@ int RunCommand(const std::filesystem::path& case_file, const std::optional<std::
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     WriteFileAtomically(dir / "summary.json", summary.dump(2) + "\n");
 
-    PrintMeshSummary(config, meshes, out);
-    out << "  output      : " << (dir / "").string() << " (config.resolved.yaml, summary.json, sections.csv"
-        << (config.output.vtu ? ", panels.vtu, solid.vtu" : "") << ")\n";
+    std::vector<std::string> files;
+    for (const auto& entry : std::filesystem::directory_iterator(dir))
+      if (entry.is_regular_file()) files.push_back(entry.path().filename().string());
+    std::sort(files.begin(), files.end());
+    out << "  output      : " << (dir / "").string() << " (";
+    for (std::size_t i = 0; i < files.size(); ++i) out << (i ? ", " : "") << files[i];
+    out << ")\n";
     if (!status.ok()) {
       err << "hydroflex: " << StatusName(status.code) << ": " << status.message << "\n";
       return kExitNumericalFailure;

@@ -296,6 +296,15 @@ class Loader {
     cfg.material.poisson_ratio = Double("material.poisson_ratio");
     cfg.material.density = Double("material.density");
     cfg.output.vtu = Bool("output.vtu");
+    cfg.flow.rpm = Double("flow.rpm");
+    cfg.loads.face_pressure = Double("loads.face_pressure");
+    cfg.fem.modes = Int("fem.modes");
+    cfg.fem.spin_softening = Bool("fem.spin_softening");
+    cfg.fem.stress_stiffening = Bool("fem.stress_stiffening");
+    cfg.campbell.rpm_max = Double("campbell.rpm_max");
+    cfg.campbell.points = Int("campbell.points");
+    cfg.campbell.orders = Int("campbell.orders");
+    cfg.campbell.margin = Double("campbell.margin");
     cfg.resolved = Resolve(cfg);
     return cfg;
   }

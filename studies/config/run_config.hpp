@@ -28,6 +28,33 @@ struct MaterialConfig {
   double density = 2800.0;         ///< rho_s [kg/m^3], > 0
 };
 
+/// Operating condition (keys flow.*).
+struct FlowConfig {
+  double rpm = 0.0;  ///< shaft speed n [rev/min], >= 0: centrifugal load and rotating prestress
+};
+
+/// Structural loads besides rotation (keys loads.*).
+struct LoadsConfig {
+  /// Uniform pressure on the face (pressure side) [Pa], pushing the blade towards the back (for a
+  /// propeller: upstream, the direction of the thrust on the blade).
+  double face_pressure = 0.0;
+};
+
+/// Structural analysis options (keys fem.*).
+struct FemConfig {
+  int modes = 10;                  ///< number of lowest modes, [1, 200]
+  bool spin_softening = true;      ///< -Omega^2 M_P in the rotating stiffness
+  bool stress_stiffening = true;   ///< K_sigma from the centrifugal (+ face pressure) prestress
+};
+
+/// Campbell diagram (keys campbell.*): modes at `points` shaft speeds from 0 to rpm_max.
+struct CampbellConfig {
+  double rpm_max = 1200.0;  ///< [rev/min], > 0
+  int points = 7;           ///< speeds, [2, 50]
+  int orders = 12;          ///< highest shaft order k drawn (k n lines; multiples of Z are blade rate)
+  double margin = 0.10;     ///< frequency-separation margin band drawn around each order, [0, 0.5)
+};
+
 /// What a run writes besides config.resolved.yaml and summary.json (keys output.*).
 struct OutputConfig {
   bool vtu = true;  ///< write panels.vtu and solid.vtu
@@ -43,6 +70,10 @@ struct RunConfig {
   std::optional<FoilParams> foil;            ///< set when geometry_kind == kFoil
   MeshOptions mesh;
   MaterialConfig material;
+  FlowConfig flow;
+  LoadsConfig loads;
+  FemConfig fem;
+  CampbellConfig campbell;
   OutputConfig output;
   /// Every key of the schema that applies to this case, with its default filled in (written as
   /// config.resolved.yaml; loading it again gives the same RunConfig).

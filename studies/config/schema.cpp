@@ -49,6 +49,10 @@ std::vector<KeySpec> BuildSchema() {
   const MeshOptions mesh;
   const MaterialConfig material;
   const OutputConfig output;
+  const FlowConfig flow;
+  const LoadsConfig loads;
+  const FemConfig fem;
+  const CampbellConfig campbell;
   using T = KeyType;
   const std::string p = "geometry.propeller.";
   const std::string f = "geometry.foil.";
@@ -168,6 +172,25 @@ std::vector<KeySpec> BuildSchema() {
           .Min(Excl(-1)).Max(Excl(0.5)),
       K("material.density", T::kDouble, "density rho_s").Def(Num(material.density)).Units("kg/m^3")
           .Min(Excl(0)).Max(Excl(kInf)),
+      // --- operating condition, loads, structural analysis ---------------------------------------
+      K("flow.rpm", T::kDouble, "shaft speed: centrifugal load and rotating prestress (static, modal)")
+          .Def(Num(flow.rpm)).Units("rpm").Min(Incl(0)).Max(Excl(kInf)),
+      K("loads.face_pressure", T::kDouble, "uniform pressure on the face (pressure side), pushing towards the back")
+          .Def(Num(loads.face_pressure)).Units("Pa").Min(Excl(-kInf)).Max(Excl(kInf)),
+      K("fem.modes", T::kInt, "number of lowest natural modes (modal, campbell)").Def(std::to_string(fem.modes))
+          .Units("-").Min(Incl(1)).Max(Incl(200)),
+      K("fem.spin_softening", T::kBool, "include -Omega^2 M_P (centrifugal softening) when rotating")
+          .Def(Bool(fem.spin_softening)),
+      K("fem.stress_stiffening", T::kBool, "include the geometric stiffness of the centrifugal prestress")
+          .Def(Bool(fem.stress_stiffening)),
+      K("campbell.rpm_max", T::kDouble, "highest shaft speed of the Campbell diagram")
+          .Def(Num(campbell.rpm_max)).Units("rpm").Min(Excl(0)).Max(Excl(kInf)),
+      K("campbell.points", T::kInt, "shaft speeds from 0 to rpm_max").Def(std::to_string(campbell.points))
+          .Units("-").Min(Incl(2)).Max(Incl(50)),
+      K("campbell.orders", T::kInt, "highest shaft order k drawn (lines f = k n; multiples of Z are blade rate)")
+          .Def(std::to_string(campbell.orders)).Units("-").Min(Incl(1)).Max(Incl(60)),
+      K("campbell.margin", T::kDouble, "frequency-separation margin band drawn around each order line")
+          .Def(Num(campbell.margin)).Units("-").Min(Incl(0)).Max(Excl(0.5)),
       K("output.vtu", T::kBool, "write panels.vtu and solid.vtu").Def(Bool(output.vtu)),
   };
   return s;

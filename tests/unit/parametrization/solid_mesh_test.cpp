@@ -48,6 +48,14 @@ TEST(SolidMesh, OuterCornerNodesAreTheBemNodesBitForBit) {
       EXPECT_EQ(std::memcmp(sm.nodes[v].data(), pm.nodes[v].data(), 3 * sizeof(double)), 0) << "node " << v;
     }
   }
+  // node_param: every node is the surface point (or through-thickness point) of its parameters
+  ASSERT_EQ(sm.node_param.size(), sm.nodes.size());
+  for (std::size_t v = 0; v < sm.nodes.size(); ++v) {
+    const auto& q = sm.node_param[v];
+    const Vec3 f = s.Point(Side::kFace, q[0], q[1]), b = s.Point(Side::kBack, q[0], q[1]);
+    const Vec3 expect = q[2] == 0.5 && (f - b).norm() == 0 ? f : s.ThroughThickness(f, b, q[2]);
+    EXPECT_LT((sm.nodes[v] - expect).norm(), 1e-15) << "node " << v;
+  }
   // Hex element (i, j): corner 1..4 = face (i, j), (i+1, j), (i+1, j+1), (i, j+1); 5..8 the back.
   const SolidElement& e = sm.elements[5 * 20 + 7];  // strip 5, chord element 7 (an interior hex)
   ASSERT_EQ(e.type, ElementType::kHex20);

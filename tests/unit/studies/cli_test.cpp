@@ -15,22 +15,9 @@
 namespace hf {
 namespace {
 
+using test::Hydroflex;
+using test::Slurp;
 using test::TempDir;
-
-/// Runs hydroflex with `args` (stdout/stderr to files in `dir`) and returns its exit code.
-int Hydroflex(const TempDir& dir, const std::string& args) {
-  const std::string cmd = std::string("'") + HF_HYDROFLEX_EXE + "' " + args + " > '" +
-                          (dir.path() / "stdout.txt").string() + "' 2> '" + (dir.path() / "stderr.txt").string() + "'";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string Slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 class Cli : public ::testing::Test {
  protected:
@@ -69,11 +56,11 @@ TEST_F(Cli, CheckOfABadCaseExitsWithTwo) {
 
 TEST_F(Cli, NotImplementedAnalysisExitsWithTwoAndWritesNothing) {
   TempDir dir;
-  const auto case_file = dir.Write("modal.yaml", test::kFoilCase + "case: {analysis: modal}\n");
+  const auto case_file = dir.Write("modal.yaml", test::kFoilCase + "case: {analysis: open_water}\n");
   const auto out = dir.path() / "out";
   EXPECT_EQ(Hydroflex(dir, "run '" + case_file.string() + "' --out '" + out.string() + "'"), 2);
   EXPECT_FALSE(std::filesystem::exists(out));
-  EXPECT_NE(Slurp(dir.path() / "stderr.txt").find("analysis 'modal' is not implemented yet"), std::string::npos);
+  EXPECT_NE(Slurp(dir.path() / "stderr.txt").find("analysis 'open_water' is not implemented yet"), std::string::npos);
   // check accepts it.
   EXPECT_EQ(Hydroflex(dir, "check '" + case_file.string() + "'"), 0) << Slurp(dir.path() / "stderr.txt");
 }

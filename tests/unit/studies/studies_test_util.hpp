@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <cstdlib>
+#include <sstream>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -97,5 +100,20 @@ mesh:
   chordwise_panels: 12
   spanwise_panels: 6
 )";
+
+/// Runs hydroflex with `args` (stdout/stderr to files in `dir`) and returns its exit code.
+inline int Hydroflex(const TempDir& dir, const std::string& args) {
+  const std::string cmd = std::string("'") + HF_HYDROFLEX_EXE + "' " + args + " > '" +
+                          (dir.path() / "stdout.txt").string() + "' 2> '" + (dir.path() / "stderr.txt").string() + "'";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+inline std::string Slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 }  // namespace hf::test
