@@ -12,5 +12,5 @@ add_library(hf_fem
   stress.cpp
 )
 add_library(hf::fem ALIAS hf_fem)
-target_link_libraries(hf_fem PUBLIC hf_param CHOLMOD::CHOLMOD Spectra::Spectra OpenMP::OpenMP_CXX)
+target_link_libraries(hf_fem PUBLIC hf_param CHOLMOD::CHOLMOD Spectra::Spectra OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})
 hf_set_warnings(hf_fem)

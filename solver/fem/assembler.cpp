@@ -1,7 +1,9 @@
 #include "solver/fem/assembler.hpp"
 
 #include <Eigen/SparseCore>
+#include <algorithm>
 #include <exception>
+#include <limits>
 #include <string>
 
 #include "parametrization/core/error.hpp"
@@ -12,22 +14,6 @@
 
 namespace hf {
 
-namespace {
-int NumThreads() {
-#ifdef _OPENMP
-  return omp_get_num_threads();
-#else
-  return 1;
-#endif
-}
-int ThreadId() {
-#ifdef _OPENMP
-  return omp_get_thread_num();
-#else
-  return 0;
-#endif
-}
-}  // namespace
 
 DofMap::DofMap(int num_nodes, const std::vector<int>& constrained_nodes) : equation_(3 * num_nodes, 0) {
   for (int n : constrained_nodes) {
@@ -67,6 +53,7 @@ Assembler::Assembler(const SolidMesh& mesh, const Material& material, const std:
   formulation_.reserve(mesh.elements.size());
   for (const SolidElement& e : mesh.elements) formulation_.push_back(FormulationFor(e.type, mesh.element_kind));
   Validate();
+  BuildPattern();
 }
 
 void Assembler::Validate() const {
@@ -102,47 +89,197 @@ Eigen::VectorXd Assembler::Gather(int e, const Eigen::VectorXd& full) const {
   return ue;
 }
 
-template <typename Kernel>
-SparseMatrix Assembler::AssembleMatrix(Kernel&& kernel) const {
-  const int ne = num_elements();
-  std::vector<std::vector<Eigen::Triplet<double, int>>> per_thread;
-  std::exception_ptr error;
-#pragma omp parallel
-  {
-#pragma omp single
-    per_thread.resize(static_cast<std::size_t>(NumThreads()));
-    auto& trip = per_thread[static_cast<std::size_t>(ThreadId())];
-#pragma omp for schedule(dynamic, 8)
-    for (int e = 0; e < ne; ++e) {
-      try {
-        const Eigen::MatrixXd Ke = kernel(e);
-        const auto& nodes = mesh_.elements[e].nodes;
-        const int nd = static_cast<int>(3 * nodes.size());
-        std::vector<int> eq(nd);
-        for (int a = 0; a < nd; ++a) eq[a] = dofs_.Equation(3 * nodes[a / 3] + a % 3);
-        for (int j = 0; j < nd; ++j) {
-          if (eq[j] < 0) continue;
-          for (int i = 0; i < nd; ++i)
-            if (eq[i] >= 0) trip.emplace_back(eq[i], eq[j], Ke(i, j));
+// Sparsity pattern of the free-DOF matrices. The DofMap constrains whole nodes and numbers the free
+// DOFs node by node, so a free node owns three consecutive equations whose columns have the same
+// rows: three rows per adjacent free node, in node order. Entry (3a + i, 3b + j) of element block
+// (a, b) sits at block_pos[...] + j * column_length(b) + i in the values array.
+struct Assembler::Pattern {
+  int n = 0;                             // free DOFs
+  std::vector<int> node_first;           // first equation of a node, -1 if constrained
+  std::vector<int> adj_outer, adj;       // sorted free neighbours (incl. itself) of each node
+  std::vector<int> col_start;            // per node: offset of its first column in the values
+  std::vector<std::size_t> elem_offset;  // per element: start of its n_e x n_e block positions
+  std::vector<int> block_pos;            // [b * n_e + a]: offset of (row 3a, col 3b), -1 if a or b constrained
+  std::vector<std::vector<int>> colours;  // element colours for the parallel scatter
+  Eigen::Index nnz = 0;
+
+  int ColumnLength(int node) const { return 3 * (adj_outer[node + 1] - adj_outer[node]); }
+
+  // Zero matrix with the pattern (row indices generated from the node adjacency).
+  SparseMatrix Zero() const {
+    SparseMatrix A(n, n);
+    A.resizeNonZeros(nnz);
+    int* outer = A.outerIndexPtr();
+    int* inner = A.innerIndexPtr();
+    outer[0] = 0;
+    const int nn = static_cast<int>(node_first.size());
+    for (int b = 0; b < nn; ++b) {
+      const int c = node_first[b];
+      if (c < 0) continue;
+      const int len = ColumnLength(b);
+      for (int j = 0; j < 3; ++j) {
+        int* col = inner + col_start[b] + j * len;
+        for (int k = adj_outer[b], r = 0; k < adj_outer[b + 1]; ++k, r += 3) {
+          const int e = node_first[adj[k]];
+          col[r] = e;
+          col[r + 1] = e + 1;
+          col[r + 2] = e + 2;
         }
-      } catch (...) {
-#pragma omp critical(hf_fem_assembly_error)
-        if (!error) error = std::current_exception();
+        outer[c + j + 1] = col_start[b] + (j + 1) * len;
+      }
+    }
+    std::fill(A.valuePtr(), A.valuePtr() + nnz, 0.0);
+    return A;
+  }
+};
+
+void Assembler::BuildPattern() {
+  auto p = std::make_shared<Pattern>();
+  const int nn = static_cast<int>(mesh_.nodes.size());
+  const int ne = num_elements();
+  p->n = dofs_.num_free();
+  p->node_first.assign(static_cast<std::size_t>(nn), -1);
+  for (int a = 0; a < nn; ++a) {
+    const int e0 = dofs_.Equation(a, 0);
+    HF_VERIFY((e0 < 0 && dofs_.Equation(a, 1) < 0 && dofs_.Equation(a, 2) < 0) ||
+                  (e0 >= 0 && dofs_.Equation(a, 1) == e0 + 1 && dofs_.Equation(a, 2) == e0 + 2),
+              "Assembler: the DOFs of node " << a << " are neither all free (consecutive) nor all constrained");
+    p->node_first[a] = e0;
+  }
+  // Node -> elements.
+  std::vector<int> ne_outer(static_cast<std::size_t>(nn) + 1, 0), ne_list;
+  for (const SolidElement& el : mesh_.elements)
+    for (int a : el.nodes) ++ne_outer[a + 1];
+  for (int a = 0; a < nn; ++a) ne_outer[a + 1] += ne_outer[a];
+  ne_list.resize(static_cast<std::size_t>(ne_outer[nn]));
+  {
+    std::vector<int> fill(ne_outer.begin(), ne_outer.end() - 1);
+    for (int e = 0; e < ne; ++e)
+      for (int a : mesh_.elements[e].nodes) ne_list[fill[a]++] = e;
+  }
+  // Free neighbours of each free node, sorted (node order = equation order).
+  std::vector<int> mark(static_cast<std::size_t>(nn), -1);
+  p->adj_outer.assign(static_cast<std::size_t>(nn) + 1, 0);
+  for (int b = 0; b < nn; ++b) {
+    const std::size_t begin = p->adj.size();
+    if (p->node_first[b] >= 0) {
+      for (int k = ne_outer[b]; k < ne_outer[b + 1]; ++k)
+        for (int a : mesh_.elements[ne_list[k]].nodes)
+          if (p->node_first[a] >= 0 && mark[a] != b) {
+            mark[a] = b;
+            p->adj.push_back(a);
+          }
+      std::sort(p->adj.begin() + static_cast<std::ptrdiff_t>(begin), p->adj.end());
+    }
+    p->adj_outer[b + 1] = static_cast<int>(p->adj.size());
+  }
+  // Column offsets.
+  p->col_start.assign(static_cast<std::size_t>(nn), 0);
+  Eigen::Index pos = 0;
+  for (int b = 0; b < nn; ++b) {
+    p->col_start[b] = static_cast<int>(pos);
+    if (p->node_first[b] >= 0) pos += 3 * static_cast<Eigen::Index>(p->ColumnLength(b));
+  }
+  HF_VERIFY(pos <= std::numeric_limits<int>::max(), "Assembler: " << pos << " nonzeros overflow int indices");
+  p->nnz = pos;
+  // Element block positions.
+  p->elem_offset.resize(static_cast<std::size_t>(ne) + 1);
+  p->elem_offset[0] = 0;
+  for (int e = 0; e < ne; ++e) {
+    const std::size_t m = mesh_.elements[e].nodes.size();
+    p->elem_offset[e + 1] = p->elem_offset[e] + m * m;
+  }
+  p->block_pos.resize(p->elem_offset[ne]);
+  for (int e = 0; e < ne; ++e) {
+    const auto& nodes = mesh_.elements[e].nodes;
+    const int m = static_cast<int>(nodes.size());
+    int* bp = p->block_pos.data() + p->elem_offset[e];
+    for (int b = 0; b < m; ++b) {
+      const int nb = nodes[b];
+      const int* first = p->adj.data() + p->adj_outer[nb];
+      const int* last = p->adj.data() + p->adj_outer[nb + 1];
+      for (int a = 0; a < m; ++a) {
+        int q = -1;
+        if (p->node_first[nb] >= 0 && p->node_first[nodes[a]] >= 0) {
+          q = p->col_start[nb] + 3 * static_cast<int>(std::lower_bound(first, last, nodes[a]) - first);
+        }
+        bp[b * m + a] = q;
       }
     }
   }
-  if (error) std::rethrow_exception(error);
-  std::size_t total = 0;
-  for (const auto& t : per_thread) total += t.size();
-  std::vector<Eigen::Triplet<double, int>> all;
-  all.reserve(total);
-  for (auto& t : per_thread) {
-    all.insert(all.end(), t.begin(), t.end());
-    std::vector<Eigen::Triplet<double, int>>().swap(t);
+  // Greedy colouring: an element takes the smallest colour not used by an element sharing a node.
+  std::vector<int> colour(static_cast<std::size_t>(ne), -1);
+  std::vector<int> seen;  // seen[c] == e: colour c is taken by a neighbour of e
+  for (int e = 0; e < ne; ++e) {
+    for (int a : mesh_.elements[e].nodes)
+      for (int k = ne_outer[a]; k < ne_outer[a + 1]; ++k) {
+        const int c = colour[ne_list[k]];
+        if (c >= 0) seen[c] = e;
+      }
+    int c = 0;
+    while (c < static_cast<int>(seen.size()) && seen[c] == e) ++c;
+    if (c == static_cast<int>(seen.size())) {
+      seen.push_back(-1);
+      p->colours.emplace_back();
+    }
+    colour[e] = c;
+    p->colours[c].push_back(e);
   }
-  SparseMatrix A(dofs_.num_free(), dofs_.num_free());
-  A.setFromTriplets(all.begin(), all.end());
-  A.makeCompressed();
+  pattern_ = std::move(p);
+}
+
+template <typename Kernel>
+SparseMatrix Assembler::AssembleMatrix(Kernel&& kernel) const {
+  const Pattern& pat = *pattern_;
+  SparseMatrix A = pat.Zero();
+  double* values = A.valuePtr();
+  std::exception_ptr error;
+  const auto scatter = [&](int e) {
+    const Eigen::MatrixXd Ke = kernel(e);
+    const auto& nodes = mesh_.elements[e].nodes;
+    const int m = static_cast<int>(nodes.size());
+    const int* bp = pat.block_pos.data() + pat.elem_offset[e];
+    for (int b = 0; b < m; ++b) {
+      if (pat.node_first[nodes[b]] < 0) continue;
+      const int len = pat.ColumnLength(nodes[b]);
+      for (int j = 0; j < 3; ++j) {
+        const double* kcol = Ke.col(3 * b + j).data();
+        double* vcol = values + j * len;
+        for (int a = 0; a < m; ++a) {
+          const int q = bp[b * m + a];
+          if (q < 0) continue;
+          double* v = vcol + q;
+          v[0] += kcol[3 * a];
+          v[1] += kcol[3 * a + 1];
+          v[2] += kcol[3 * a + 2];
+        }
+      }
+    }
+  };
+  const auto guarded = [&](int e) {
+    try {
+      scatter(e);
+    } catch (...) {
+#pragma omp critical(hf_fem_assembly_error)
+      if (!error) error = std::current_exception();
+    }
+  };
+#ifdef _OPENMP
+  const bool parallel = omp_get_max_threads() > 1 && !omp_in_parallel();
+#else
+  const bool parallel = false;
+#endif
+  if (!parallel) {
+    for (int e = 0; e < num_elements(); ++e) guarded(e);  // element order: best locality
+  } else {
+#pragma omp parallel
+    for (const std::vector<int>& c : pat.colours) {
+      const int nc = static_cast<int>(c.size());
+#pragma omp for schedule(dynamic, 8)
+      for (int k = 0; k < nc; ++k) guarded(c[k]);
+    }
+  }
+  if (error) std::rethrow_exception(error);
   return A;
 }
 

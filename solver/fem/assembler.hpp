@@ -4,10 +4,14 @@
 /// Three DOFs per node (ux, uy, uz), node-major. Constrained (clamped) DOFs are eliminated: global
 /// matrices and vectors are over the free DOFs only, numbered in node order. A non-zero prescribed
 /// displacement on constrained DOFs enters through PrescribedLoad() (-K_fc u_c, element by element).
-/// Element loops run in parallel with OpenMP (thread-local triplet lists).
+/// Matrices are assembled by direct scatter into a sparsity pattern built once per Assembler from
+/// the mesh (node adjacency; every matrix shares it: K, M, M_P, K_sigma have the same pattern, with
+/// explicit zeros where an element block is zero). Element loops run in parallel with OpenMP over
+/// an element colouring (no two elements of a colour share a node, so the scatter needs no locks).
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
 #include "parametrization/meshing/solid_mesh.hpp"
@@ -91,8 +95,10 @@ class Assembler {
   Eigen::VectorXd PrescribedLoad(const Eigen::VectorXd& u_prescribed) const;
 
  private:
+  struct Pattern;
   template <typename Kernel>
   SparseMatrix AssembleMatrix(Kernel&& kernel) const;
+  void BuildPattern();
   template <typename Kernel>
   Eigen::VectorXd AssembleVector(Kernel&& kernel) const;
   void Validate() const;
@@ -101,6 +107,7 @@ class Assembler {
   const Material& material_;
   DofMap dofs_;
   std::vector<Formulation> formulation_;
+  std::shared_ptr<const Pattern> pattern_;
 };
 
 }  // namespace hf

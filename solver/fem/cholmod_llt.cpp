@@ -1,27 +1,89 @@
 #include "solver/fem/cholmod_llt.hpp"
 
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <cstdlib>
+
 #include <cholmod.h>
 
+#include <algorithm>
 #include <sstream>
+#include <vector>
 
 #include "parametrization/core/error.hpp"
 
 namespace hf {
 
+namespace {
+/// Pins the BLAS used by CHOLMOD's supernodal factorisation to HF_BLAS_THREADS threads (default 1).
+/// Measured on this project's 2-core machines: a multithreaded OpenBLAS inside CHOLMOD made the
+/// 15k-DOF factorisation 10-20x slower than one thread. The setter is looked up at run time, so a
+/// reference BLAS (which has none) works unchanged. Runs once per process.
+void PinBlasThreads() {
+  static const bool done = [] {
+    using SetThreads = void (*)(int);
+    int n = 1;
+    if (const char* env = std::getenv("HF_BLAS_THREADS")) n = std::max(1, std::atoi(env));
+    if (auto* f = reinterpret_cast<SetThreads>(::dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) f(n);
+    return true;
+  }();
+  (void)done;
+}
+}  // namespace
+
 struct CholmodLlt::Impl {
   cholmod_common common;
   cholmod_factor* factor = nullptr;
-  // Reusable solve workspace (cholmod_solve2); mutable because Solve() is logically const.
-  mutable cholmod_dense* x = nullptr;
-  mutable cholmod_dense* y = nullptr;
-  mutable cholmod_dense* e = nullptr;
-  mutable cholmod_dense b_view{};
+  // Reusable solve workspace (cholmod_solve2), reached through the const CholmodLlt's pointer.
+  cholmod_dense* x = nullptr;
+  cholmod_dense* y = nullptr;
+  cholmod_dense* e = nullptr;
+  cholmod_dense b_view{};
+  std::vector<double> work;  // permuted right-hand side of ForwardSolve
   bool numeric = false;
+  double lnz = 0.0, flops = 0.0;
 
-  Impl() {
+  explicit Impl(CholmodOrdering ordering) {
+    PinBlasThreads();
     cholmod_start(&common);
     common.print = 0;  // silent: statuses are translated below
     common.error_handler = nullptr;
+    // Always L L^T (a simplicial factor would otherwise be L D L^T): the half solves need it.
+    common.final_ll = 1;
+    switch (ordering) {
+      case CholmodOrdering::kCholmodDefault: break;  // AMD, then METIS/NESDIS if AMD fills badly
+      case CholmodOrdering::kAmd: Single(CHOLMOD_AMD); break;
+      case CholmodOrdering::kMetis: Single(CHOLMOD_METIS); break;
+      case CholmodOrdering::kNesdis: Single(CHOLMOD_NESDIS); break;
+      case CholmodOrdering::kNatural: Single(CHOLMOD_NATURAL); break;
+    }
+  }
+  void Single(int method) {
+    common.nmethods = 1;
+    common.method[0].ordering = method;
+    common.postorder = 1;
+  }
+  // Dense n x k view of caller memory.
+  static cholmod_dense DenseView(const double* data, size_t n, size_t k) {
+    cholmod_dense v{};
+    v.nrow = n;
+    v.ncol = k;
+    v.nzmax = n * k;
+    v.d = n;
+    v.x = const_cast<double*>(data);
+    v.z = nullptr;
+    v.xtype = CHOLMOD_REAL;
+    v.dtype = CHOLMOD_DOUBLE;
+    return v;
+  }
+  // x = A^-1 b, L^-1 b or L^-T b (sys) into the reusable workspace; returns the solution.
+  const double* Solve2(int sys, const double* b) {
+    b_view = DenseView(b, factor->n, 1);
+    cholmod_common* c = &common;
+    const int ok = cholmod_solve2(sys, factor, &b_view, nullptr, &x, nullptr, &y, &e, c);
+    HF_VERIFY(ok, "CHOLMOD solve failed (status " << c->status << ")");
+    return static_cast<const double*>(x->x);
   }
   ~Impl() {
     if (factor) cholmod_free_factor(&factor, &common);
@@ -85,7 +147,8 @@ Status Translate(int status, const char* what) {
 
 }  // namespace
 
-CholmodLlt::CholmodLlt() : impl_(std::make_unique<Impl>()) {}
+CholmodLlt::CholmodLlt() : CholmodLlt(CholmodOrdering::kAmd) {}
+CholmodLlt::CholmodLlt(CholmodOrdering ordering) : impl_(std::make_unique<Impl>(ordering)) {}
 CholmodLlt::~CholmodLlt() = default;
 CholmodLlt::CholmodLlt(CholmodLlt&&) noexcept = default;
 CholmodLlt& CholmodLlt::operator=(CholmodLlt&&) noexcept = default;
@@ -103,6 +166,8 @@ Status CholmodLlt::Analyze(const SparseMatrix& A) {
     Status st = Translate(impl_->common.status, "analyze");
     return st.ok() ? Status::Make(StatusCode::kFailure, "CHOLMOD analyze failed") : st;
   }
+  impl_->lnz = impl_->common.lnz;
+  impl_->flops = impl_->common.fl;
   return Status::Ok();
 }
 
@@ -139,22 +204,52 @@ bool CholmodLlt::factorized() const { return impl_->numeric; }
 
 void CholmodLlt::Solve(const double* b, double* x) const {
   HF_VERIFY(impl_->numeric, "CholmodLlt::Solve called without a successful factorisation");
-  cholmod_dense& bv = impl_->b_view;
-  bv.nrow = static_cast<size_t>(n_);
-  bv.ncol = 1;
-  bv.nzmax = static_cast<size_t>(n_);
-  bv.d = static_cast<size_t>(n_);
-  bv.x = const_cast<double*>(b);
-  bv.z = nullptr;
-  bv.xtype = CHOLMOD_REAL;
-  bv.dtype = CHOLMOD_DOUBLE;
-  cholmod_common* c = &impl_->common;
-  const int ok = cholmod_solve2(CHOLMOD_A, impl_->factor, &bv, nullptr, &impl_->x, nullptr, &impl_->y,
-                                &impl_->e, c);
-  HF_VERIFY(ok, "CHOLMOD solve failed (status " << c->status << ")");
-  const double* xs = static_cast<const double*>(impl_->x->x);
+  const double* xs = impl_->Solve2(CHOLMOD_A, b);
   std::copy(xs, xs + n_, x);
 }
+
+void CholmodLlt::ForwardSolve(const double* x, double* y) const {
+  HF_VERIFY(impl_->numeric, "CholmodLlt::ForwardSolve called without a successful factorisation");
+  const int* perm = static_cast<const int*>(impl_->factor->Perm);
+  std::vector<double>& w = impl_->work;
+  w.resize(static_cast<std::size_t>(n_));
+  for (int k = 0; k < n_; ++k) w[k] = x[perm[k]];  // w = P x
+  const double* s = impl_->Solve2(CHOLMOD_L, w.data());
+  std::copy(s, s + n_, y);
+}
+
+void CholmodLlt::BackSolve(const double* x, double* y) const {
+  HF_VERIFY(impl_->numeric, "CholmodLlt::BackSolve called without a successful factorisation");
+  const int* perm = static_cast<const int*>(impl_->factor->Perm);
+  const double* s = impl_->Solve2(CHOLMOD_Lt, x);
+  for (int k = 0; k < n_; ++k) y[perm[k]] = s[k];  // y = P^T s
+}
+
+Eigen::MatrixXd CholmodLlt::BackSolve(const Eigen::MatrixXd& X) const {
+  HF_VERIFY(impl_->numeric, "CholmodLlt::BackSolve called without a successful factorisation");
+  HF_VERIFY(X.rows() == n_, "CholmodLlt::BackSolve: " << X.rows() << " rows != " << n_);
+  const std::size_t k = static_cast<std::size_t>(X.cols());
+  Eigen::MatrixXd out(n_, X.cols());
+  if (k == 0) return out;
+  cholmod_dense b = Impl::DenseView(X.data(), static_cast<std::size_t>(n_), k);
+  cholmod_dense *xs = nullptr, *ys = nullptr, *es = nullptr;
+  cholmod_common* c = &impl_->common;
+  const int ok = cholmod_solve2(CHOLMOD_Lt, impl_->factor, &b, nullptr, &xs, nullptr, &ys, &es, c);
+  if (ok) {
+    const int* perm = static_cast<const int*>(impl_->factor->Perm);
+    const double* s = static_cast<const double*>(xs->x);
+    for (std::size_t j = 0; j < k; ++j)
+      for (int i = 0; i < n_; ++i) out(perm[i], static_cast<Eigen::Index>(j)) = s[j * n_ + i];
+  }
+  cholmod_free_dense(&xs, c);
+  cholmod_free_dense(&ys, c);
+  cholmod_free_dense(&es, c);
+  HF_VERIFY(ok, "CHOLMOD solve failed (status " << c->status << ")");
+  return out;
+}
+
+double CholmodLlt::factor_nonzeros() const { return impl_->lnz; }
+double CholmodLlt::factor_flops() const { return impl_->flops; }
 
 Eigen::VectorXd CholmodLlt::Solve(const Eigen::VectorXd& b) const {
   HF_VERIFY(b.size() == n_, "CholmodLlt::Solve: rhs size " << b.size() << " != " << n_);

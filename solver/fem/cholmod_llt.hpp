@@ -14,11 +14,19 @@ namespace hf {
 /// Column-major sparse matrix of the FE solver.
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
+/// Fill-reducing ordering of the symbolic analysis. kAmd is the default: on the one-layer solid
+/// meshes it gives the factor within ~10 % of METIS/NESDIS flops at a fraction of their analysis
+/// time (tests/benchmarks/bench_fem_modal.cpp).
+enum class CholmodOrdering { kAmd, kMetis, kNesdis, kNatural, kCholmodDefault };
+
 /// Supernodal (or simplicial, CHOLMOD's choice) LL^T of a symmetric positive definite matrix; only
-/// the lower triangle of A is read. Not copyable; movable.
+/// the lower triangle of A is read. With the fill-reducing permutation P, P A P^T = L L^T. Solve
+/// workspace is allocated once and reused (Solve is not thread-safe on one object). Not copyable;
+/// movable.
 class CholmodLlt {
  public:
   CholmodLlt();
+  explicit CholmodLlt(CholmodOrdering ordering);
   ~CholmodLlt();
   CholmodLlt(const CholmodLlt&) = delete;
   CholmodLlt& operator=(const CholmodLlt&) = delete;
@@ -39,7 +47,17 @@ class CholmodLlt {
   /// Solves A x = b with the current factor (x and b of length n; may not alias).
   void Solve(const double* b, double* x) const;
   Eigen::VectorXd Solve(const Eigen::VectorXd& b) const;
+  /// Half solves of the factor (symmetric standard-form transformations):
+  /// ForwardSolve y = L^{-1} P x, BackSolve y = P^T L^{-T} x, so that A^{-1} = BackSolve o ForwardSolve
+  /// (x and y of length n; may not alias).
+  void ForwardSolve(const double* x, double* y) const;
+  void BackSolve(const double* x, double* y) const;
+  /// BackSolve of every column of X (n x k), one multi-right-hand-side CHOLMOD solve.
+  Eigen::MatrixXd BackSolve(const Eigen::MatrixXd& X) const;
 
+  /// Nonzeros of L and flop count of the factorisation (from the last Analyze/Factorize).
+  double factor_nonzeros() const;
+  double factor_flops() const;
   bool factorized() const;
   int rows() const { return n_; }
   /// CHOLMOD's reciprocal condition estimate min diag(L) / max diag(L) of the last factorisation.

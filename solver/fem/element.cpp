@@ -260,6 +260,81 @@ Eigen::MatrixXd StrainDisplacement(const Eigen::MatrixXd& G) {
   return B;
 }
 
+namespace {
+
+// Shape functions and natural derivatives of a formulation at the points of a rule, computed once.
+struct RuleShapes {
+  std::vector<Eigen::VectorXd> N;
+  std::vector<Eigen::MatrixXd> dN;
+};
+constexpr int kNumFormulations = 6;
+
+RuleShapes MakeShapes(Formulation f, const std::vector<QuadPoint>& rule) {
+  RuleShapes r;
+  for (const QuadPoint& q : rule) {
+    Eigen::VectorXd N;
+    Eigen::MatrixXd dN;
+    Shape(f, q.xi, N, dN);
+    r.N.push_back(N);
+    r.dN.push_back(dN);
+  }
+  return r;
+}
+
+const RuleShapes& CachedShapes(Formulation f, bool mass_rule) {
+  static const std::array<RuleShapes, 2 * kNumFormulations> table = [] {
+    std::array<RuleShapes, 2 * kNumFormulations> t;
+    for (int k = 0; k < kNumFormulations; ++k) {
+      const auto g = static_cast<Formulation>(k);
+      t[2 * k] = MakeShapes(g, StiffnessRule(g));
+      t[2 * k + 1] = MakeShapes(g, MassRule(g));
+    }
+    return t;
+  }();
+  return table[2 * static_cast<int>(f) + (mass_rule ? 1 : 0)];
+}
+
+// Per-node 3 x 3 blocks K_ab = sum_q w_q B_a^T D B_b with B_a the 6 x 3 strain-displacement block of
+// node a (three nonzeros per column), without forming B: 27 multiply-adds per block and point. Only
+// the blocks b >= a are integrated; the others follow from the symmetry of D.
+Eigen::MatrixXd IntegratedStiffness(Formulation f, const Eigen::MatrixX3d& X, const Matrix6d& D) {
+  const int m = NodeCount(f);
+  const RuleShapes& sh = CachedShapes(f, false);
+  const auto& rule = StiffnessRule(f);
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(3 * m, 3 * m);
+  Eigen::Matrix<double, Eigen::Dynamic, 3, 0, 20, 3> G(m, 3);
+  std::array<Eigen::Matrix<double, 6, 3>, 20> DB;
+  for (std::size_t q = 0; q < rule.size(); ++q) {
+    const Eigen::MatrixXd& dN = sh.dN[q];
+    const Eigen::Matrix3d J = X.transpose() * dN;  // J_ij = dx_i / dxi_j
+    const double det = J.determinant();
+    if (!(det > 0.0)) continue;  // as EvaluateGeometry: G = 0 at an inverted point
+    G.noalias() = dN * J.inverse();
+    const Matrix6d wD = (rule[q].w * det) * D;
+    for (int b = 0; b < m; ++b) {
+      const double gx = G(b, 0), gy = G(b, 1), gz = G(b, 2);
+      DB[b].col(0) = gx * wD.col(0) + gy * wD.col(3) + gz * wD.col(5);
+      DB[b].col(1) = gy * wD.col(1) + gx * wD.col(3) + gz * wD.col(4);
+      DB[b].col(2) = gz * wD.col(2) + gy * wD.col(4) + gx * wD.col(5);
+    }
+    for (int b = 0; b < m; ++b) {
+      const Eigen::Matrix<double, 6, 3>& db = DB[b];
+      for (int a = 0; a <= b; ++a) {
+        const double gx = G(a, 0), gy = G(a, 1), gz = G(a, 2);
+        auto blk = K.block<3, 3>(3 * a, 3 * b);
+        blk.row(0) += gx * db.row(0) + gy * db.row(3) + gz * db.row(5);
+        blk.row(1) += gy * db.row(1) + gx * db.row(3) + gz * db.row(4);
+        blk.row(2) += gz * db.row(2) + gy * db.row(4) + gx * db.row(5);
+      }
+    }
+  }
+  for (int b = 0; b < m; ++b)
+    for (int a = 0; a < b; ++a) K.block<3, 3>(3 * b, 3 * a) = K.block<3, 3>(3 * a, 3 * b).transpose();
+  return K;
+}
+
+}  // namespace
+
 Eigen::MatrixXd ElementStiffness(Formulation f, const Eigen::MatrixX3d& X, const Material& material) {
   const Matrix6d D = material.Elasticity();
   if (f == Formulation::kHex8I) {
@@ -267,6 +342,7 @@ Eigen::MatrixXd ElementStiffness(Formulation f, const Eigen::MatrixX3d& X, const
     const Eigen::MatrixXd K = m.Kuu - m.Kua * m.Kaa.ldlt().solve(m.Kua.transpose());
     return 0.5 * (K + K.transpose());
   }
+  if (D == D.transpose()) return IntegratedStiffness(f, X, D);
   const int n = 3 * NodeCount(f);
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n);
   for (const QuadPoint& q : StiffnessRule(f)) {
@@ -281,12 +357,14 @@ namespace {
 // int rho N_a N_b dV (n x n) on the mass rule.
 Eigen::MatrixXd ScalarMass(Formulation f, const Eigen::MatrixX3d& X, double rho) {
   const int n = NodeCount(f);
+  const RuleShapes& sh = CachedShapes(f, true);
+  const auto& rule = MassRule(f);
   Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n, n);
-  for (const QuadPoint& q : MassRule(f)) {
-    const PointGeometry g = EvaluateGeometry(f, X, q.xi);
-    m.noalias() += (rho * q.w * g.det_j) * g.N * g.N.transpose();
+  for (std::size_t q = 0; q < rule.size(); ++q) {
+    const double det = (X.transpose() * sh.dN[q]).determinant();
+    m.selfadjointView<Eigen::Lower>().rankUpdate(sh.N[q], rho * rule[q].w * det);
   }
-  return m;
+  return m.selfadjointView<Eigen::Lower>();
 }
 Eigen::MatrixXd Kron3(const Eigen::MatrixXd& m, const Eigen::Matrix3d& block) {
   const int n = static_cast<int>(m.rows());

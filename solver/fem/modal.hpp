@@ -1,8 +1,15 @@
 /// \file modal.hpp
 /// \brief Natural frequencies and modes \f$K\psi = \lambda M\psi\f$, \f$\lambda = \omega^2\f$
-/// (FORMULATION.md 7.3), with Spectra's shift-and-invert generalised symmetric solver and a
-/// CHOLMOD-backed operator \f$(K - \sigma M)^{-1}\f$ (Spectra's own SymShiftInvert uses SparseLU on
-/// one triangle). The shift must lie below the lowest eigenvalue so that K - sigma M is SPD.
+/// (FORMULATION.md 7.3), shift-and-invert Lanczos (Spectra) with a CHOLMOD factor of K - sigma M.
+/// The shift must lie below the lowest eigenvalue so that K - sigma M is SPD.
+///
+/// SolveModal runs the shift-invert iteration in the symmetric standard form of the factor,
+/// P (K - sigma M) P^T = L L^T: C = L^{-1} P M P^T L^{-T}, mu = 1 / (lambda - sigma), psi = P^T L^{-T} phi.
+/// Its Krylov space is that of Spectra's SymGEigsShiftSolver ((K - sigma M)^{-1} M), but the Lanczos
+/// vectors are orthonormal in the Euclidean product: Spectra's generalised solver spends 4-6 M
+/// mat-vecs per step on M-inner products, this form spends one (measured 3x faster on 15k-60k DOF
+/// blade meshes, eigenvalues equal to 1e-14). CholmodShiftInvertOp remains for use with
+/// Spectra::SymGEigsShiftSolver.
 #pragma once
 
 #include <Eigen/Core>
@@ -52,6 +59,16 @@ struct ModalOptions {
   int max_iterations = 1000;  ///< restarts
 };
 
+/// Wall times of the phases of SolveModal [s] and the size of the factor.
+struct ModalTimings {
+  double factor_s = 0.0;       ///< K - sigma M, CHOLMOD analyse + factorise
+  double analyse_s = 0.0;      ///< of which the symbolic analysis (ordering)
+  double eigen_s = 0.0;        ///< Lanczos iterations (solves, M mat-vecs, orthogonalisation, restarts)
+  double postprocess_s = 0.0;  ///< modes from the Ritz vectors, mass normalisation, residuals
+  double factor_nonzeros = 0.0;
+  double factor_flops = 0.0;
+};
+
 struct ModalResult {
   Status status;
   Eigen::VectorXd eigenvalues;     ///< lambda = omega^2 [rad^2/s^2], ascending
@@ -60,6 +77,7 @@ struct ModalResult {
   Eigen::VectorXd residuals;       ///< ||K psi - lambda M psi|| / ||K psi|| per mode
   int iterations = 0;
   int operations = 0;              ///< number of operator applications
+  ModalTimings timings;
 };
 
 /// Lowest `num_modes` eigenpairs above the shift. Never throws on a numerical failure: a K - sigma M

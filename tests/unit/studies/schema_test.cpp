@@ -143,7 +143,8 @@ TEST(Schema, SectionsAndChildren) {
   EXPECT_TRUE(IsSection("geometry.propeller.distributions"));
   EXPECT_FALSE(IsSection("mesh.chordwise_panels"));
   const auto top = ChildNames("");
-  EXPECT_EQ(top, (std::vector<std::string>{"case", "geometry", "mesh", "material", "output"}));
+  EXPECT_EQ(top, (std::vector<std::string>{"case", "geometry", "mesh", "material", "flow", "loads", "fem", "campbell",
+                                           "output"}));
 }
 
 TEST(Schema, EditDistance) {
