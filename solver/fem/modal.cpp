@@ -1,7 +1,9 @@
 #include "solver/fem/modal.hpp"
 
 #include <Eigen/Geometry>
+#include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/SymEigsSolver.h>
+#include <Spectra/SymGEigsShiftSolver.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -200,6 +202,56 @@ void CholmodShiftInvertOp::perform_op(const Scalar* x_in, Scalar* y_out) const {
   llt_.Solve(x_in, y_out);
 }
 
+namespace {
+/// The reference path: Spectra's generalised shift-and-invert solver with CholmodShiftInvertOp.
+ModalResult SolveModalGeneralized(const SparseMatrix& K, const SparseMatrix& M, const ModalOptions& options,
+                                  int nev, int ncv) {
+  ModalResult r;
+  const int n = static_cast<int>(K.rows());
+  CholmodShiftInvertOp op(K, M);
+  const Status fs = op.Factor(options.shift);
+  if (!fs.ok()) {
+    r.status = fs;
+    return r;
+  }
+  Spectra::SparseSymMatProd<double> bop(M);
+  Spectra::SymGEigsShiftSolver<CholmodShiftInvertOp, Spectra::SparseSymMatProd<double>, Spectra::GEigsMode::ShiftInvert>
+      geigs(op, bop, nev, ncv, options.shift);
+  geigs.init();
+  const Eigen::Index nconv = geigs.compute(Spectra::SortRule::LargestMagn, options.max_iterations, options.tolerance,
+                                           Spectra::SortRule::SmallestAlge);
+  r.iterations = static_cast<int>(geigs.num_iterations());
+  r.operations = static_cast<int>(geigs.num_operations());
+  if (geigs.info() != Spectra::CompInfo::Successful || nconv < nev) {
+    std::ostringstream os;
+    os << "modal: Spectra did not converge (" << nconv << " of " << nev << " modes after " << r.iterations
+       << " restarts); increase ncv or max_iterations";
+    r.status = Status::Make(StatusCode::kNotConverged, os.str());
+    return r;
+  }
+  const Eigen::VectorXd lambda = geigs.eigenvalues();
+  const Eigen::MatrixXd vecs = geigs.eigenvectors();
+  std::vector<int> order(static_cast<std::size_t>(lambda.size()));
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return lambda[a] < lambda[b]; });
+  r.eigenvalues.resize(nev);
+  r.modes.resize(n, nev);
+  r.residuals.resize(nev);
+  r.frequencies_hz.resize(nev);
+  for (int k = 0; k < nev; ++k) {
+    Eigen::VectorXd psi = vecs.col(order[k]);
+    psi /= std::sqrt(psi.dot(M * psi));  // explicit mass normalisation psi^T M psi = 1
+    r.modes.col(k) = psi;
+    r.eigenvalues[k] = lambda[order[k]];
+    const Eigen::VectorXd kx = K * psi;
+    r.residuals[k] = (kx - r.eigenvalues[k] * (M * psi)).norm() / kx.norm();
+    r.frequencies_hz[k] = std::sqrt(std::max(0.0, r.eigenvalues[k])) / (2.0 * std::numbers::pi);
+  }
+  if (!r.modes.allFinite()) r.status = Status::Make(StatusCode::kNumericalError, "modal: NaN/Inf in the modes");
+  return r;
+}
+}  // namespace
+
 ModalResult SolveModal(const SparseMatrix& K, const SparseMatrix& M, const ModalOptions& options) {
   ModalResult r;
   HF_VERIFY(K.rows() == K.cols() && M.rows() == M.cols() && K.rows() == M.rows(),
@@ -222,6 +274,7 @@ ModalResult SolveModal(const SparseMatrix& K, const SparseMatrix& M, const Modal
     r.status = Status::Make(StatusCode::kInvalidInput, "modal: ncv must satisfy num_modes < ncv <= n");
     return r;
   }
+  if (options.method == ModalMethod::kGeneralizedShiftInvert) return SolveModalGeneralized(K, M, options, nev, ncv);
   const double sigma = options.shift;
   using Clock = std::chrono::steady_clock;
   const auto seconds = [](Clock::time_point a, Clock::time_point b) {

@@ -208,6 +208,32 @@ TEST(Modal, MassNormalisedModesResidualsAndMac) {
   }
 }
 
+TEST(Modal, StandardFormAgreesWithSpectraGeneralizedShiftInvert) {
+  // The default standard-form Lanczos and Spectra's SymGEigsShiftSolver (ShiftInvert mode with the
+  // CHOLMOD operator) solve the same problem: eigenvalues to 1e-9 relative, modes MAC > 0.99999,
+  // both with sigma = 0 and with a negative shift.
+  const SolidMesh mesh = SmallPlate();
+  const Assembler as(mesh, kAlu);
+  const SparseMatrix K = as.Stiffness(), M = as.Mass();
+  for (double shift_factor : {0.0, -0.05}) {
+    ModalOptions a;
+    a.num_modes = 6;
+    const ModalResult ra = SolveModal(K, M, a);
+    ASSERT_TRUE(ra.status.ok()) << ra.status.message;
+    ModalOptions b = a;
+    b.method = ModalMethod::kGeneralizedShiftInvert;
+    b.shift = shift_factor * ra.eigenvalues[0];
+    a.shift = b.shift;
+    const ModalResult rb = SolveModal(K, M, b), rc = SolveModal(K, M, a);
+    ASSERT_TRUE(rb.status.ok()) << rb.status.message;
+    for (int k = 0; k < 6; ++k) {
+      EXPECT_NEAR(rb.eigenvalues[k], rc.eigenvalues[k], 1e-9 * rc.eigenvalues[k]) << "mode " << k;
+      EXPECT_GT(Mac(rb.modes.col(k), rc.modes.col(k))(0, 0), 0.99999) << "mode " << k;
+      EXPECT_LT(rb.residuals[k], 1e-6);
+    }
+  }
+}
+
 TEST(Modal, ModeTypeLabels) {
   // Plate 0.4 x 0.2 x 0.02 clamped at x = 0: mode 1 flap bending, mode 2 torsion, and an
   // edgewise (in-plane, y) bending mode among the first six.
