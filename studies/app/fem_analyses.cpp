@@ -94,11 +94,15 @@ void Plot(AnalysisContext& ctx, const std::string& args) {
     ctx.out << "  warning     : the plot could not be made (needs /usr/bin/python3 with python3-matplotlib)\n";
 }
 
-struct ModalSetup {
-  IsotropicMaterial material;
-  std::unique_ptr<Assembler> as;
-  SparseMatrix K, M;
-};
+/// The assembler of the case's solid mesh; a bad element (negative Jacobian, named) is a status.
+Status MakeAssembler(const AnalysisContext& ctx, const Material& mat, std::unique_ptr<Assembler>& as) {
+  try {
+    as = std::make_unique<Assembler>(ctx.meshes.solid, mat);
+  } catch (const InputError& e) {
+    return Status::Make(StatusCode::kInvalidInput, e.what());
+  }
+  return Status::Ok();
+}
 
 }  // namespace
 
@@ -106,11 +110,7 @@ Status StaticAnalysis(AnalysisContext& ctx) {
   const RunConfig& c = ctx.config;
   const IsotropicMaterial mat = MakeMaterial(c);
   std::unique_ptr<Assembler> as;
-  try {
-    as = std::make_unique<Assembler>(ctx.meshes.solid, mat);
-  } catch (const InputError& e) {
-    return Status::Make(StatusCode::kInvalidInput, e.what());
-  }
+  if (Status st = MakeAssembler(ctx, mat, as); !st.ok()) return st;
   const SparseMatrix K = as->Stiffness();
   Eigen::VectorXd f = Eigen::VectorXd::Zero(K.rows());
   if (c.loads.face_pressure != 0.0) f += FacePressureLoad(*as, ctx.meshes.solid, c.loads.face_pressure);
@@ -167,11 +167,7 @@ Status ModalAnalysis(AnalysisContext& ctx) {
   const RunConfig& c = ctx.config;
   const IsotropicMaterial mat = MakeMaterial(c);
   std::unique_ptr<Assembler> as;
-  try {
-    as = std::make_unique<Assembler>(ctx.meshes.solid, mat);
-  } catch (const InputError& e) {
-    return Status::Make(StatusCode::kInvalidInput, e.what());
-  }
+  if (Status st = MakeAssembler(ctx, mat, as); !st.ok()) return st;
   const SparseMatrix K = as->Stiffness(), M = as->Mass();
   const RotatingState rs = RotatingStiffness(*as, K, Rotation(c, c.flow.rpm));
   if (!rs.status.ok()) return rs.status;
@@ -215,11 +211,7 @@ Status CampbellAnalysis(AnalysisContext& ctx) {
   const RunConfig& c = ctx.config;
   const IsotropicMaterial mat = MakeMaterial(c);
   std::unique_ptr<Assembler> as;
-  try {
-    as = std::make_unique<Assembler>(ctx.meshes.solid, mat);
-  } catch (const InputError& e) {
-    return Status::Make(StatusCode::kInvalidInput, e.what());
-  }
+  if (Status st = MakeAssembler(ctx, mat, as); !st.ok()) return st;
   const SparseMatrix K = as->Stiffness(), M = as->Mass();
   std::vector<double> rpm;
   for (int i = 0; i < c.campbell.points; ++i) rpm.push_back(c.campbell.rpm_max * i / (c.campbell.points - 1));

@@ -4,60 +4,38 @@
 
 namespace hf {
 
-std::string ThicknessFormName(ThicknessForm f) {
-  switch (f) {
-    case ThicknessForm::kNaca66TmbModified: return "naca66_tmb";
-    case ThicknessForm::kNaca4Digit: return "naca4";
-    case ThicknessForm::kElliptic: return "elliptic";
-    case ThicknessForm::kRectangular: return "rectangular";
-  }
-  return "?";
-}
-std::vector<std::string> ThicknessFormNames() { return {"naca66_tmb", "naca4", "elliptic", "rectangular"}; }
+// The names themselves live beside the enums (ToString in parametrization/); this file only lists
+// every value once, for the schema's allowed sets.
 
-std::string MeanlineFormName(MeanlineForm f) {
-  switch (f) {
-    case MeanlineForm::kNacaA08: return "naca_a08";
-    case MeanlineForm::kParabolic: return "parabolic";
-    case MeanlineForm::kCircularArc: return "circular_arc";
-    case MeanlineForm::kNone: return "none";
-  }
-  return "?";
+std::string ThicknessFormName(ThicknessForm f) { return ToString(f); }
+std::vector<std::string> ThicknessFormNames() {
+  return {ToString(ThicknessForm::kNaca66TmbModified), ToString(ThicknessForm::kNaca4Digit),
+          ToString(ThicknessForm::kElliptic), ToString(ThicknessForm::kRectangular)};
 }
-std::vector<std::string> MeanlineFormNames() { return {"naca_a08", "parabolic", "circular_arc", "none"}; }
 
-std::string DistributionKindName(DistributionKind k) {
-  switch (k) {
-    case DistributionKind::kCubicSpline: return "cubic";
-    case DistributionKind::kMonotone: return "monotone";
-    case DistributionKind::kLinear: return "linear";
-    case DistributionKind::kBSpline: return "bspline";
-  }
-  return "?";
+std::string MeanlineFormName(MeanlineForm f) { return ToString(f); }
+std::vector<std::string> MeanlineFormNames() {
+  return {ToString(MeanlineForm::kNacaA08), ToString(MeanlineForm::kParabolic), ToString(MeanlineForm::kCircularArc),
+          ToString(MeanlineForm::kNone)};
 }
-std::vector<std::string> DistributionKindNames() { return {"cubic", "monotone", "linear", "bspline"}; }
 
-std::string SpacingName(Spacing s) {
-  switch (s) {
-    case Spacing::kUniform: return "uniform";
-    case Spacing::kCosine: return "cosine";
-    case Spacing::kHalfCosineTip: return "half_cosine_tip";
-    case Spacing::kHalfCosineRoot: return "half_cosine_root";
-  }
-  return "?";
+std::string DistributionKindName(DistributionKind k) { return ToString(k); }
+std::vector<std::string> DistributionKindNames() {
+  return {ToString(DistributionKind::kCubicSpline), ToString(DistributionKind::kMonotone),
+          ToString(DistributionKind::kLinear), ToString(DistributionKind::kBSpline)};
 }
-std::vector<std::string> SpacingNames() { return {"uniform", "cosine", "half_cosine_tip", "half_cosine_root"}; }
 
-std::string FeElementName(FeElement e) {
-  switch (e) {
-    case FeElement::kHex20R: return "hex20r";
-    case FeElement::kHex20: return "hex20";
-    case FeElement::kHex8: return "hex8";
-    case FeElement::kHex8I: return "hex8i";
-  }
-  return "?";
+std::string SpacingName(Spacing s) { return ToString(s); }
+std::vector<std::string> SpacingNames() {
+  return {ToString(Spacing::kUniform), ToString(Spacing::kCosine), ToString(Spacing::kHalfCosineTip),
+          ToString(Spacing::kHalfCosineRoot)};
 }
-std::vector<std::string> FeElementNames() { return {"hex20r", "hex20", "hex8", "hex8i"}; }
+
+std::string FeElementName(FeElement e) { return ToString(e); }
+std::vector<std::string> FeElementNames() {
+  return {ToString(FeElement::kHex20R), ToString(FeElement::kHex20), ToString(FeElement::kHex8),
+          ToString(FeElement::kHex8I)};
+}
 
 std::string PlanformName(FoilParams::Planform p) {
   return p == FoilParams::Planform::kElliptic ? "elliptic" : "rectangular";
