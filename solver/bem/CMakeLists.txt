@@ -5,6 +5,9 @@ add_library(hf_bem
   closed_body.cpp
   influence.cpp
   kernels.cpp
+  propeller_influence.cpp
+  steady_solver.cpp
+  surface_velocity.cpp
 )
 add_library(hf::bem ALIAS hf_bem)
 target_link_libraries(hf_bem PUBLIC hf_param Eigen3::Eigen OpenMP::OpenMP_CXX)

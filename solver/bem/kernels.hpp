@@ -19,10 +19,10 @@
 ///   The source and its gradient are the closed forms of FORMULATION 1.1 on the flat projection of
 ///   the panel onto its mean plane (normal = diagonal cross product, through the corner average);
 ///   for a twisted panel this is an O(twist) approximation (FORMULATION 1.2 option (a)).
-/// - second moment (3 d <= R < 8 d): S and D expanded to second order about the area centroid with
+/// - second moment (R >= 3 d in kAuto): S and D expanded to second order about the area centroid with
 ///   the flat panel's second-moment tensor; the gradients are the exact derivatives of these
 ///   expansions (so the finite-difference consistency also holds in the far field).
-/// - monopole / point dipole (R >= 8 d): S = A/R, D = A R.n/R^3 and their exact derivatives.
+/// - monopole / point dipole (KernelMethod::kMonopole only; kAuto no longer switches to it): S = A/R, D = A R.n/R^3 and their exact derivatives.
 ///   Here d = the longer panel diagonal and R = |P - c_A| with c_A the area centroid
 ///   (FORMULATION 1.4 recommendation; worst-case errors ~2.5e-4 at the first switch and ~1e-3 at
 ///   the second, relative to A/R and A/R^2 respectively).
@@ -33,6 +33,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 
 #include "parametrization/geometry/types.hpp"
 
@@ -40,7 +41,9 @@ namespace hf {
 
 /// Switch distances of the automatic kernel, in units of the panel's longer diagonal d.
 inline constexpr double kExactBelowDiagonals = 3.0;         ///< R < 3 d: exact closed forms
-inline constexpr double kSecondMomentBelowDiagonals = 8.0;  ///< 3 d <= R < 8 d: second moment
+/// 3 d <= R: second moment everywhere (the monopole switch at 8 d cost ~1e-3 in propeller
+/// influence sums; changed for the steady propeller solver, issue 4).
+inline constexpr double kSecondMomentBelowDiagonals = std::numeric_limits<double>::infinity();
 
 /// Which formula PanelInfluence uses.
 enum class KernelMethod {

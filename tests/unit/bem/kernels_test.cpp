@@ -304,7 +304,8 @@ TEST(PanelKernels, AutomaticSwitchDistances) {
   EXPECT_EQ(at(2.99, KernelMethod::kAuto).source, at(2.99, KernelMethod::kExact).source);
   EXPECT_EQ(at(3.01, KernelMethod::kAuto).source, at(3.01, KernelMethod::kSecondMoment).source);
   EXPECT_EQ(at(7.99, KernelMethod::kAuto).dipole, at(7.99, KernelMethod::kSecondMoment).dipole);
-  EXPECT_EQ(at(8.01, KernelMethod::kAuto).dipole, at(8.01, KernelMethod::kMonopole).dipole);
+  // Issue 4: kAuto keeps the second-moment expansion beyond 3 d (no monopole switch at 8 d).
+  EXPECT_EQ(at(8.01, KernelMethod::kAuto).dipole, at(8.01, KernelMethod::kSecondMoment).dipole);
   // Jumps at the switch points: within the table's expansion errors (2.5e-4 at 3 d, ~1e-3 at 8 d).
   const double s3 = at(3.0, KernelMethod::kExact).source;
   EXPECT_LT(std::abs(at(3.0, KernelMethod::kSecondMoment).source - s3) / s3, 2e-4);

@@ -1,0 +1,120 @@
+/// \file steady_solver.hpp
+/// \brief Steady Morino panel method for a lifting body with a trailing wake (propeller by the
+/// key-blade method, or a wing with Z = 1): FORMULATION.md 2.1-2.8.
+///
+/// Discrete BIE on the key blade (unknowns phi_u, sigma_u = -V_in.n_u known):
+/// \f[ \sum_j (2\pi\delta_{ij} - D_{ij})\phi_j = -\sum_j S_{ij}\sigma_j + \sum_m W_{im}\Delta\phi_m. \f]
+/// A = 2 pi I - D is factored once per geometry (single-threaded partial-pivoting LU, DESIGN.md),
+/// together with C = A^-1 W (Ns extra right-hand sides). For a given inflow, phi0 = A^-1(-S sigma)
+/// and phi(Delta phi) = phi0 + C Delta phi, so both Kutta conditions reuse the one LU:
+/// - Morino: Delta phi_m = phi(back TE panel of m) - phi(face TE panel of m) =: (K phi)_m, i.e.
+///   (I - K C) Delta phi = K phi0 (an Ns x Ns system); algebraically identical to substituting the
+///   condition into the N x N system (Woodbury).
+/// - Iterative pressure Kutta (FORMULATION 2.5, Kinnas & Hsin 1992): Newton on
+///   R_m = C_p(back TE panel) - C_p(face TE panel), Jacobian by perturbing each Delta phi_n (cheap:
+///   phi + h C_n, no new solve), started from the Morino solution, with step halving when the
+///   residual grows; stops at max |R_m| < tolerance, else kNotConverged (last finite iterate kept).
+/// Pressure (2.7, steady): C_p = (|V_in|^2 - |q|^2) / V_ref^2, p - p0 = rho V_ref^2 C_p / 2,
+/// V_ref = n D for a propeller (C_p on n^2 D^2). Forces (2.8): F_i = -(p_i - p0) S_i n_i
+/// + (rho/2) C_f |q_i|^2 S_i q_i/|q_i| on the key blade's surface panels (caps left out: their
+/// normals are radial for a propeller, and they are a few thin panels), moments about the origin.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <vector>
+
+#include "parametrization/core/status.hpp"
+#include "parametrization/meshing/panel_mesh.hpp"
+#include "solver/bem/propeller_influence.hpp"
+
+namespace hf {
+
+enum class KuttaCondition { kMorino, kPressure };
+
+/// Options of one steady solve.
+struct SteadyOptions {
+  KuttaCondition kutta = KuttaCondition::kPressure;
+  double kutta_tolerance = 1e-3;       ///< max |Delta C_p| at the TE (C_p on V_ref^2) [-]
+  int kutta_max_iterations = 20;       ///< Newton iterations of the pressure Kutta condition
+  double friction_coefficient = 0.004; ///< constant C_f of the friction correction [-]
+  double rho = 1000.0;                 ///< fluid density [kg/m^3]
+};
+
+/// Flow solution on the key blade.
+struct SteadyFlow {
+  Status status;
+  Eigen::VectorXd phi;          ///< perturbation potential per unknown [m^2/s]
+  Eigen::VectorXd sigma;        ///< source strength dphi/dn = -V_in.n [m/s]
+  Eigen::VectorXd delta_phi;    ///< potential jump per wake strip, back minus face [m^2/s]
+  std::vector<Vec3> velocity;   ///< total velocity relative to the blade per unknown [m/s]
+  Eigen::VectorXd cp;           ///< (|V_in|^2 - |q|^2)/V_ref^2 per unknown (caps/hub: no perturbation)
+  Eigen::VectorXd te_cp_jump;   ///< C_p(back TE) - C_p(face TE) per strip
+  int kutta_iterations = 0;     ///< Newton iterations done (0 for Morino)
+  double kutta_residual = 0.0;  ///< max |te_cp_jump|
+  Vec3 force_inviscid = Vec3::Zero();   ///< key-blade pressure force [N]
+  Vec3 moment_inviscid = Vec3::Zero();  ///< its moment about the origin [N m]
+  Vec3 force_viscous = Vec3::Zero();    ///< pressure + friction [N]
+  Vec3 moment_viscous = Vec3::Zero();   ///< [N m]
+};
+
+/// Factored key-blade system of one geometry (reused for any inflow / advance ratio).
+class SteadyLiftingSolver {
+ public:
+  /// Layout, influence matrices (OpenMP rows), LU of A and C = A^-1 W. Failures -> status().
+  /// `mesh` is referenced, not copied: it must outlive the solver.
+  explicit SteadyLiftingSolver(const PanelMesh& mesh);
+
+  const Status& status() const { return status_; }
+  const KeyBladeLayout& layout() const { return layout_; }
+  const KeyBladeMatrices& matrices() const { return matrices_; }
+  const PanelMesh& mesh() const { return *mesh_; }
+  int size() const { return layout_.size(); }
+  double assembly_seconds() const { return assembly_seconds_; }
+  double factor_seconds() const { return factor_seconds_; }
+
+  /// Solves for the inflow v_in (at matrices().points, blade-fixed frame) with reference speed
+  /// v_ref [m/s] for C_p. Returns (and stores in flow->status) the outcome.
+  Status Solve(const std::vector<Vec3>& v_in, double v_ref, const SteadyOptions& options,
+               SteadyFlow* flow) const;
+
+ private:
+  void Evaluate(const Eigen::VectorXd& phi, const std::vector<Vec3>& v_in, double v_ref,
+                SteadyFlow* flow, Status* st) const;
+  const PanelMesh* mesh_;
+  KeyBladeLayout layout_;
+  KeyBladeMatrices matrices_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  Eigen::MatrixXd c_;  ///< A^-1 W, N x Ns
+  Status status_;
+  double assembly_seconds_ = 0, factor_seconds_ = 0;
+};
+
+/// Open-water result at one advance ratio (all Z blades).
+struct OpenWaterPoint {
+  double J = 0;
+  double kt = 0, kq = 0, eta = 0;                   ///< friction-corrected
+  double kt_inviscid = 0, kq_inviscid = 0, eta_inviscid = 0;
+  SteadyFlow flow;
+  Status status;
+};
+
+/// Propeller in uniform axial inflow V_A e_x, rotating with Omega = -omega e_x (DESIGN.md):
+/// V_in = V_A e_x - Omega x x. K_T = T/(rho n^2 D^4) with T = -Z F_x (thrust upstream),
+/// K_Q = Q/(rho n^2 D^5) with Q = Z M_x (positive when it opposes the rotation), eta0 = J K_T/(2 pi K_Q).
+class SteadyPropellerSolver {
+ public:
+  /// \param mesh Z blades with wakes (BuildPanelMesh); \param diameter D [m]
+  SteadyPropellerSolver(const PanelMesh& mesh, double diameter);
+  const Status& status() const { return solver_.status(); }
+  const SteadyLiftingSolver& lifting() const { return solver_; }
+  /// Solves at advance ratio J > 0 (n = 10 rev/s internally; coefficients do not depend on n).
+  Status Solve(double J, const SteadyOptions& options, OpenWaterPoint* point) const;
+
+ private:
+  SteadyLiftingSolver solver_;
+  double diameter_;
+  int blades_;
+};
+
+}  // namespace hf

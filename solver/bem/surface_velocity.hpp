@@ -1,0 +1,41 @@
+/// \file surface_velocity.hpp
+/// \brief Total surface velocity on the key blade from the panel potentials, by differentiation
+/// along the (non-orthogonal) panel grid lines (FORMULATION.md 2.6; never from the hypersingular
+/// on-surface derivative of the integral equation).
+///
+/// On key-blade surface panel (k, j) with unit chordwise tangent s (ring direction, k increasing:
+/// face TE -> LE -> back TE), unit spanwise tangent v (j increasing) and cos(theta) = s.v:
+///   dphi/ds, dphi/dv = slope at the panel of the quadratic through three consecutive panel values
+///   along the grid line, the abscissa being the arclength of the polyline through the panel
+///   control points (2nd order; one-sided at the TE ends of the ring and at the root and tip strips;
+///   linear when a line has only two panels). The ring runs continuously around the leading edge
+///   (face and back share the LE node), so the differences straddle the LE with the arclength around
+///   the section and the s-direction reversal of the face is built in (s is the ring tangent).
+///   q_s = V_in.s + dphi/ds, q_v = V_in.v + dphi/dv, and [D]
+///   \f[ q_t = \frac{(q_s - \cos\theta\,q_v)\,s + (q_v - \cos\theta\,q_s)\,v}{\sin^2\theta}. \f]
+/// The normal component of the total velocity vanishes by the boundary condition sigma = -V_in.n,
+/// so q = q_t. Caps and hub panels (not on the grid) get the tangential part of V_in only
+/// (no perturbation velocity); the force integration leaves the caps out (forces.hpp).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "parametrization/core/status.hpp"
+#include "parametrization/meshing/panel_mesh.hpp"
+#include "solver/bem/propeller_influence.hpp"
+
+namespace hf {
+
+/// Slope at x_t of the quadratic through (x0, f0), (x1, f1), (x2, f2) (distinct abscissae).
+double QuadraticSlope(double x0, double x1, double x2, double f0, double f1, double f2, double x_t);
+
+/// Total velocity q [m/s] (relative to the blade) at every unknown of `layout`.
+/// \param phi perturbation potential per unknown [m^2/s]
+/// \param v_in inflow velocity V_in at the collocation points [m/s]
+/// Returns kNumericalError for a degenerate grid (sin(theta) ~ 0 or coincident control points).
+Status SurfaceVelocity(const PanelMesh& mesh, const KeyBladeLayout& layout,
+                       const Eigen::VectorXd& phi, const std::vector<Vec3>& v_in,
+                       std::vector<Vec3>* q);
+
+}  // namespace hf

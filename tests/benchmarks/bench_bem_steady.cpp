@@ -1,0 +1,49 @@
+// Full steady solve of DTMB 4119 (issue 4 budgets: 40x20 < 0.2 s, 60x30 < 0.7 s, 80x40 < 2.5 s and
+// < 900 MB, one thread): key-blade influence of 3 blades + wakes, LU, Morino start + pressure
+// Kutta, forces at J = 0.833. Root cap (no hub). Run with OMP_NUM_THREADS=1.
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include "parametrization/meshing/panel_mesh.hpp"
+#include "solver/bem/steady_solver.hpp"
+#include "tests/support/blade_fixtures.hpp"
+
+namespace {
+
+void BM_SteadySolve4119(benchmark::State& state) {
+  const int nc = static_cast<int>(state.range(0)), mr = static_cast<int>(state.range(1));
+  const hf::PropellerSurface surf(hf::test::Dtmb4119());
+  hf::MeshOptions o;
+  o.chordwise_panels = nc;
+  o.spanwise_panels = mr;
+  o.spanwise_spacing = hf::Spacing::kHalfCosineTip;
+  o.wake.revolutions = 3.0;
+  const hf::PanelMesh raw = hf::BuildPanelMesh(surf, o);
+  hf::PanelMesh mesh;
+  if (!hf::RepanelWake(raw, hf::WakeRepanelOptions{}, &mesh).ok()) state.SkipWithError("wake");
+  double kt = 0, assembly = 0, factor = 0;
+  long long evals = 0;
+  for (auto _ : state) {
+    hf::SteadyPropellerSolver solver(mesh, 0.3048);
+    hf::OpenWaterPoint p;
+    solver.Solve(0.833, hf::SteadyOptions{}, &p);
+    kt = p.kt_inviscid;
+    assembly = solver.lifting().assembly_seconds();
+    factor = solver.lifting().factor_seconds();
+    evals = solver.lifting().matrices().evaluations;
+    benchmark::DoNotOptimize(kt);
+  }
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  state.counters["KT"] = kt;
+  state.counters["assembly_s"] = assembly;
+  state.counters["lu_s"] = factor;
+  state.counters["Mevals_per_s"] = evals / assembly * 1e-6;
+  state.counters["peak_rss_MB"] = ru.ru_maxrss / 1024.0;
+}
+
+BENCHMARK(BM_SteadySolve4119)->Args({40, 20})->Args({60, 30})->Args({80, 40})->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();

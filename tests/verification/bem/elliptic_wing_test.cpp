@@ -1,0 +1,164 @@
+// H5 (VALIDATION.md): lift slope of a high-aspect-ratio elliptic wing by the steady Morino solver
+// (Z = 1, planar wake, pressure Kutta) vs lifting-line theory dC_L/dalpha = 2 pi / (1 + 2/AR).
+//
+// Mesh built here (not by the lead's mesher, which adds wakes only to propellers): a full-span
+// elliptic planform (straight quarter-chord line, tips cut at |y| = 0.999 b/2 and closed by flat
+// caps), NACA 4-digit symmetric thickness with the closed-TE coefficient (-0.1036), t/c = 0.04,
+// cosine spacing chordwise (per side) and spanwise (clustered at both tips), and a planar wake in the
+// chord plane z = 0 along +x, 20 spans long, first panel = TE panel length, growth 1.2.
+// Ring / strip numbering identical to BuildPanelMesh (panel_mesh.hpp), so the key-blade layout,
+// surface velocity and forces are exercised unchanged.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "parametrization/meshing/panel_mesh.hpp"
+#include "solver/bem/steady_solver.hpp"
+
+namespace hf {
+namespace {
+
+struct Wing {
+  PanelMesh mesh;
+  double area = 0;  // planform area of the untruncated ellipse, pi b c0 / 4 [m^2]
+};
+
+Wing EllipticWing(double span, double aspect_ratio, double t_over_c, int n, int mr) {
+  Wing w;
+  PanelMesh& m = w.mesh;
+  const double c0 = 4 * span / (kPi * aspect_ratio);
+  w.area = kPi * span * c0 / 4;
+  const int kk = 2 * n;
+  m.blades = 1;
+  m.ring_nodes = kk;
+  m.chordwise_panels = kk;
+  m.chord_stations = n + 1;
+  m.spanwise_panels = mr;
+  m.nodes_per_blade = kk * (mr + 1);
+  m.leading_edge_closed = m.trailing_edge_closed = true;
+  for (int i = 0; i <= n; ++i) m.xc.push_back(0.5 * (1 - std::cos(kPi * i / n)));
+  auto half_thickness = [&](double x) {
+    return 5 * t_over_c *
+           (0.2969 * std::sqrt(x) - 0.1260 * x - 0.3516 * x * x + 0.2843 * x * x * x - 0.1036 * x * x * x * x);
+  };
+  for (int j = 0; j <= mr; ++j) {
+    const double y = -0.5 * span * 0.999 * std::cos(kPi * j / mr);
+    m.eta.push_back(double(j) / mr);
+    const double c = c0 * std::sqrt(std::max(0.0, 1 - std::pow(2 * y / span, 2)));
+    for (int k = 0; k < kk; ++k) {
+      const bool face = k <= n;
+      const int i = face ? n - k : k - n;
+      const double x = m.xc[i];
+      const double z = (face ? -1.0 : 1.0) * half_thickness(x) * c;
+      m.nodes.push_back(Vec3(-0.25 * c + x * c, y, (i == 0 || i == n) ? 0.0 : z));
+    }
+  }
+  auto node = [&](int k, int j) { return j * kk + k; };
+  auto face_k = [&](int i) { return n - i; };
+  auto back_k = [&](int i) { return i == n ? 0 : n + i; };
+  auto add = [&](int a, int b, int c, int d, PanelKind kind, PanelSide side, int strip, int index) {
+    Panel p;
+    p.nodes = {a, b, c, d};
+    p.kind = kind;
+    p.side = side;
+    p.strip = strip;
+    p.chord_index = index;
+    m.panels.push_back(p);
+  };
+  for (int j = 0; j < mr; ++j)
+    for (int k = 0; k < kk; ++k)
+      add(node(k, j), node((k + 1) % kk, j), node((k + 1) % kk, j + 1), node(k, j + 1), PanelKind::kBlade,
+          k < n ? PanelSide::kFace : PanelSide::kBack, j, k);
+  for (int i = 0; i < n; ++i) {
+    add(node(face_k(i), mr), node(back_k(i), mr), node(back_k(i + 1), mr), node(face_k(i + 1), mr),
+        PanelKind::kTipCap, PanelSide::kCap, mr, i);
+    add(node(face_k(i), 0), node(face_k(i + 1), 0), node(back_k(i + 1), 0), node(back_k(i), 0),
+        PanelKind::kRootCap, PanelSide::kCap, 0, i);
+  }
+  // Planar wake.
+  const double te_len = c0 * (1 - m.xc[n - 1]);
+  std::vector<double> s{0.0};
+  for (double d = te_len; s.back() < 20 * span; d *= 1.2) s.push_back(s.back() + d);
+  const int nw = static_cast<int>(s.size()) - 1;
+  m.wake_panels_per_strip = nw;
+  std::vector<std::vector<int>> wn(mr + 1, std::vector<int>(nw + 1));
+  for (int j = 0; j <= mr; ++j) {
+    wn[j][0] = node(0, j);
+    const Vec3 te = m.nodes[node(0, j)];
+    for (int a = 1; a <= nw; ++a) {
+      m.nodes.push_back(te + Vec3(s[a], 0, 0));
+      wn[j][a] = static_cast<int>(m.nodes.size()) - 1;
+    }
+  }
+  for (int j = 0; j < mr; ++j)
+    for (int a = 0; a < nw; ++a)
+      add(wn[j][a], wn[j][a + 1], wn[j + 1][a + 1], wn[j + 1][a], PanelKind::kWake, PanelSide::kWake, j, a);
+  UpdatePanelGeometry(m);
+  return w;
+}
+
+double LiftCoefficient(const SteadyLiftingSolver& solver, double area, double alpha_deg, KuttaCondition kutta) {
+  const double a = alpha_deg * kPi / 180, u = 1.0;
+  const Vec3 v(u * std::cos(a), 0, u * std::sin(a));
+  std::vector<Vec3> v_in(solver.size(), v);
+  SteadyOptions opt;
+  opt.kutta = kutta;
+  SteadyFlow flow;
+  const Status st = solver.Solve(v_in, u, opt, &flow);
+  EXPECT_TRUE(st.ok()) << st.message;
+  const Vec3 f = flow.force_inviscid;
+  double gamma_dy = 0;
+  const PanelMesh& m = solver.mesh();
+  for (int j = 0; j < m.spanwise_panels; ++j)
+    gamma_dy += flow.delta_phi[j] * (m.nodes[m.BladeNode(0, j + 1)].y() - m.nodes[m.BladeNode(0, j)].y());
+  if (std::getenv("STRIP")) {
+    const auto& l = solver.layout();
+    for (int j = 0; j < m.spanwise_panels; j += 3) {
+      double lz = 0;
+      for (int k = 0; k < l.ring; ++k) {
+        const int uu = l.grid[j * l.ring + k];
+        const Panel& pp = m.panels[l.unknown_panel[uu]];
+        lz += -0.5 * flow.cp[uu] * pp.area * pp.normal.z();
+      }
+      const double dy = m.nodes[m.BladeNode(0, j + 1)].y() - m.nodes[m.BladeNode(0, j)].y();
+      std::printf("   strip %d: pressure lift/dy %.5f  KJ %.5f\n", j, lz / dy, flow.delta_phi[j]);
+    }
+  }
+  std::printf("  alpha %.1f: C_L(Kutta-Joukowski) %.5f\n", alpha_deg, 2 * gamma_dy / (u * area));
+  return (f.z() * std::cos(a) - f.x() * std::sin(a)) / (0.5 * opt.rho * u * u * area);
+}
+
+TEST(EllipticWing, MeshIsClosedWithOutwardNormals) {
+  const Wing w = EllipticWing(1.0, 8.0, 0.04, 20, 24);
+  std::vector<int> body;
+  for (int p = 0; p < static_cast<int>(w.mesh.panels.size()); ++p)
+    if (w.mesh.panels[p].kind != PanelKind::kWake) body.push_back(p);
+  // Closed surface: vector area sum_i n_i S_i = 0 (round-off, reference 0, tol 1e-12 * S).
+  EXPECT_LT(w.mesh.VectorArea(body).norm(), 1e-12 * w.area);
+  // Outward normals: enclosed volume > 0 (reference ~0.0685 t c0 * S for NACA 00xx; only the sign here).
+  EXPECT_GT(w.mesh.EnclosedVolume(body), 0.0);
+}
+
+TEST(EllipticWing, LiftSlopeMatchesLiftingLine) {
+  const double ar = 8.0;
+  const int nwing = 40;  // per side; at 20 per side the LE-resolution error gives +15 % (see report)
+  const Wing w = EllipticWing(1.0, ar, 0.04, nwing, 24);
+  SteadyLiftingSolver solver(w.mesh);
+  ASSERT_TRUE(solver.status().ok()) << solver.status().message;
+  const double cl2 = LiftCoefficient(solver, w.area, 2.0, KuttaCondition::kPressure);
+  const double cl4 = LiftCoefficient(solver, w.area, 4.0, KuttaCondition::kPressure);
+  const double cl4_morino = LiftCoefficient(solver, w.area, 4.0, KuttaCondition::kMorino);
+  const double slope = (cl4 - cl2) / (2.0 * kPi / 180);
+  const double reference = 2 * kPi / (1 + 2 / ar);  // lifting line, elliptic loading: 5.0265 /rad
+  std::printf("elliptic wing AR %.0f: C_L(2) %.5f C_L(4) %.5f (Morino %.5f) slope %.4f /rad, LL %.4f, ratio %.4f\n", ar,
+              cl2, cl4, cl4_morino, slope, reference, slope / reference);
+  // H5: within 5 % of lifting-line theory (VALIDATION.md).
+  EXPECT_NEAR(slope / reference, 1.0, 0.05);
+  // Symmetric section: C_L(alpha) linear through 0; C_L(4)/C_L(2) = 2 within 1 % (small-alpha linearity).
+  EXPECT_NEAR(cl4 / cl2, 2.0, 0.02);
+}
+
+}  // namespace
+}  // namespace hf
