@@ -337,7 +337,8 @@ TEST(LoadRunConfigErrors, ReducedIntegrationMeshNeedsTwoSpanwiseElements) {
   // hex20r (the default) with MR = 1: raised by MeshOptions::Validate.
   TempDir dir;
   const std::string text = Replace(test::kPropellerCase, "spanwise_panels: 6", "spanwise_panels: 1");
-  ExpectError(LoadError(dir, text), "case.yaml", LineOf(text, "spanwise_panels"), "mesh.spanwise_panels", "");
+  ExpectError(LoadError(dir, text), "case.yaml", LineOf(text, "spanwise_panels"), "mesh.spanwise_panels",
+              "one-layer hex20r");
 }
 
 TEST(LoadRunConfigErrors, TipCutNotAboveHubRatio) {
