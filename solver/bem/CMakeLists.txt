@@ -12,3 +12,6 @@ add_library(hf_bem
 add_library(hf::bem ALIAS hf_bem)
 target_link_libraries(hf_bem PUBLIC hf_param Eigen3::Eigen OpenMP::OpenMP_CXX)
 hf_set_warnings(hf_bem)
+# The influence loops call sqrt/log/atan2 only on valid arguments; without errno they vectorise
+# (the far-field loop of propeller_influence.cpp: "statement clobbers memory: sqrt" otherwise).
+set_source_files_properties(propeller_influence.cpp kernels.cpp influence.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

@@ -46,9 +46,24 @@ inline Corners CornerVectors(const std::array<Vec3, 4>& local, const Vec3& pl) {
   return c;
 }
 
+/// Numerator and denominator of the van Oosterom-Strackee half angle, Omega = 2 atan2(num, den).
+inline void HalfAngleTerms(const Vec3& ra, const Vec3& rb, const Vec3& rc, double na, double nb, double nc,
+                           double* num, double* den) {
+  *num = ra.dot(rb.cross(rc));
+  *den = na * nb * nc + ra.dot(rb) * nc + ra.dot(rc) * nb + rb.dot(rc) * na;
+}
+
+/// -[Omega(1,2,3) + Omega(1,3,4)]. When both denominators are positive (each half angle in
+/// (-pi/2, pi/2), i.e. each triangle subtends less than pi: every point but the closest ones) the
+/// two half angles are added with one atan2 as the arguments of (den1 + i num1)(den2 + i num2),
+/// whose sum then stays in (-pi, pi) (no branch change); otherwise two atan2 as before, so the
+/// value is the two-triangle one everywhere (incl. the +-4 pi cases of FORMULATION 1.2).
 inline double QuadDipole(const Corners& c) {
-  return -(SolidAngleR(c.r[0], c.r[1], c.r[2], c.n[0], c.n[1], c.n[2]) +
-           SolidAngleR(c.r[0], c.r[2], c.r[3], c.n[0], c.n[2], c.n[3]));
+  double n1, d1, n2, d2;
+  HalfAngleTerms(c.r[0], c.r[1], c.r[2], c.n[0], c.n[1], c.n[2], &n1, &d1);
+  HalfAngleTerms(c.r[0], c.r[2], c.r[3], c.n[0], c.n[2], c.n[3], &n2, &d2);
+  if (d1 > 0.0 && d2 > 0.0) return -2.0 * std::atan2(n1 * d2 + n2 * d1, d1 * d2 - n1 * n2);
+  return -2.0 * (std::atan2(n1, d1) + std::atan2(n2, d2));
 }
 
 inline Vec3 RingGradient(const Corners& c) {
@@ -244,6 +259,15 @@ PanelInfluenceResult PanelSelfInfluence(const PanelGeometry& g, bool want_gradie
     out.grad_dipole = ToGlobal(g, out.grad_dipole);
   }
   return out;
+}
+
+double PanelDipole(const PanelGeometry& g, const Vec3& p) {
+  Corners c;
+  for (int k = 0; k < 4; ++k) {
+    c.r[k] = g.corners[k] - p;
+    c.n[k] = c.r[k].norm();
+  }
+  return QuadDipole(c);
 }
 
 double TriangleSolidAngle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p) {

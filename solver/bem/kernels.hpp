@@ -93,6 +93,11 @@ struct PanelInfluenceResult {
 PanelInfluenceResult PanelInfluence(const PanelGeometry& panel, const Vec3& p, bool want_gradients,
                                     KernelMethod method = KernelMethod::kAuto);
 
+/// Exact dipole potential D alone (the two-triangle solid angle of the true corners, as in
+/// PanelInfluence's exact branch, computed in global axes), e.g. for wake panels whose source is
+/// never needed. P must not lie on the panel.
+double PanelDipole(const PanelGeometry& panel, const Vec3& p);
+
 /// Self influence at the panel's own control point `center` (FORMULATION 1.3):
 /// - source: closed form with z = 0 on the flat projection (S is continuous across the panel);
 /// - dipole: the principal value (0 for a flat panel; small for a twisted one), i.e. the

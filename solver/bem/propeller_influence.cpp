@@ -148,6 +148,44 @@ Status RepanelWake(const PanelMesh& mesh, const WakeRepanelOptions& options, Pan
   return Status::Ok();
 }
 
+namespace {
+
+/// Far-field data of the active panels, structure of arrays (the second-moment expansion of
+/// kernels.hpp written in global axes: X^2 ixx + 2 XY ixy + Y^2 iyy = R^T I_g R with
+/// I_g = ixx e1 e1^T + iyy e2 e2^T + ixy (e1 e2^T + e2 e1^T)), so that the far-field loop over
+/// panels vectorises and a chunk of panels stays in L1 while a block of rows reuses it.
+struct FarField {
+  std::vector<double> cx, cy, cz, nx, ny, nz, gxx, gyy, gzz, gxy, gxz, gyz, tr, area, near2;
+  void Resize(std::size_t n) {
+    for (auto* v : {&cx, &cy, &cz, &nx, &ny, &nz, &gxx, &gyy, &gzz, &gxy, &gxz, &gyz, &tr, &area, &near2})
+      v->resize(n);
+  }
+  void Set(std::size_t j, const PanelGeometry& g) {
+    cx[j] = g.area_centroid.x();
+    cy[j] = g.area_centroid.y();
+    cz[j] = g.area_centroid.z();
+    nx[j] = g.normal.x();
+    ny[j] = g.normal.y();
+    nz[j] = g.normal.z();
+    const Vec3 &a = g.e1, &b = g.e2;
+    auto t = [&](int r, int c) { return g.ixx * a[r] * a[c] + g.iyy * b[r] * b[c] + g.ixy * (a[r] * b[c] + b[r] * a[c]); };
+    gxx[j] = t(0, 0);
+    gyy[j] = t(1, 1);
+    gzz[j] = t(2, 2);
+    gxy[j] = t(0, 1);
+    gxz[j] = t(0, 2);
+    gyz[j] = t(1, 2);
+    tr[j] = g.ixx + g.iyy;
+    area[j] = g.area;
+    near2[j] = kExactBelowDiagonals * kExactBelowDiagonals * g.diagonal * g.diagonal;
+  }
+};
+
+constexpr int kRowBlock = 8;     ///< rows sharing one pass over the panel data
+constexpr int kPanelChunk = 128; ///< panels per chunk (their far-field data ~15 kB, L1)
+
+}  // namespace
+
 Status AssembleKeyBladeMatrices(const PanelMesh& mesh, const KeyBladeLayout& layout,
                                 KeyBladeMatrices* out) {
   KeyBladeMatrices& m = *out;
@@ -177,43 +215,138 @@ Status AssembleKeyBladeMatrices(const PanelMesh& mesh, const KeyBladeLayout& lay
   }
   m.points.resize(n);
   for (int u = 0; u < n; ++u) m.points[u] = m.geometry[layout.unknown_panel[u]].center;
-  m.dipole.setZero(n, n);
-  m.source.setZero(n, n);
-  m.wake.setZero(n, ns);
+  const int na = static_cast<int>(active.size());
+  FarField ff;
+  ff.Resize(na);
+  std::vector<int> target(na);  // >= 0: unknown the panel folds onto; < 0: -1 - wake strip
+  for (int a = 0; a < na; ++a) {
+    const int p = active[a];
+    ff.Set(a, m.geometry[p]);
+    target[a] = layout.fold[p] >= 0 ? layout.fold[p] : -1 - layout.wake_strip[p];
+  }
+  // Row i's own panel in the active list (self term).
+  std::vector<int> self_active(n, -1);
+  {
+    std::vector<int> where(np, -1);
+    for (int a = 0; a < na; ++a) where[active[a]] = a;
+    for (int u = 0; u < n; ++u) self_active[u] = where[layout.unknown_panel[u]];
+  }
+  m.dipole.resize(n, n);
+  m.source.resize(n, n);
+  m.wake.resize(n, ns);
+  const int nblocks = (n + kRowBlock - 1) / kRowBlock;
   bool finite = true;
 #pragma omp parallel
   {
-    std::vector<double> d_row(n), s_row(n), w_row(ns);
-#pragma omp for schedule(dynamic, 4) reduction(&& : finite)
-    for (int i = 0; i < n; ++i) {
-      std::fill(d_row.begin(), d_row.end(), 0.0);
-      std::fill(s_row.begin(), s_row.end(), 0.0);
-      std::fill(w_row.begin(), w_row.end(), 0.0);
-      const Vec3 p = m.points[i];
-      const int self = layout.unknown_panel[i];
-      for (int j : active) {
-        const PanelInfluenceResult r = j == self ? PanelSelfInfluence(m.geometry[j], false)
-                                                 : PanelInfluence(m.geometry[j], p, false);
-        const int u = layout.fold[j];
-        if (u >= 0) {
-          d_row[u] += r.dipole;
-          s_row[u] += r.source;
-        } else {
-          w_row[layout.wake_strip[j]] += r.dipole;
+    constexpr int B = kRowBlock, C = kPanelChunk;
+    std::vector<double> d_acc(static_cast<std::size_t>(n) * B), s_acc(d_acc.size()),
+        w_acc(static_cast<std::size_t>(ns) * B);
+    alignas(64) double dt[B][C], st[B][C], rt[B][C];
+#pragma omp for schedule(dynamic, 1) reduction(&& : finite)
+    for (int blk = 0; blk < nblocks; ++blk) {
+      const int i0 = blk * B, nb = std::min(B, n - i0);
+      std::fill(d_acc.begin(), d_acc.end(), 0.0);
+      std::fill(s_acc.begin(), s_acc.end(), 0.0);
+      std::fill(w_acc.begin(), w_acc.end(), 0.0);
+      double px[B], py[B], pz[B];
+      for (int b = 0; b < B; ++b) {
+        const Vec3& p = m.points[std::min(i0 + b, n - 1)];
+        px[b] = p.x();
+        py[b] = p.y();
+        pz[b] = p.z();
+      }
+      for (int j0 = 0; j0 < na; j0 += C) {
+        const int nc = std::min(C, na - j0);
+        // Far field (second moment) for every pair of the chunk, vectorised over panels.
+        for (int b = 0; b < B; ++b) {
+          const double x = px[b], y = py[b], z = pz[b];
+          double* __restrict dd = dt[b];
+          double* __restrict ss = st[b];
+          double* __restrict rr = rt[b];
+          const double* __restrict cx = ff.cx.data() + j0;
+          const double* __restrict cy = ff.cy.data() + j0;
+          const double* __restrict cz = ff.cz.data() + j0;
+          const double* __restrict nx = ff.nx.data() + j0;
+          const double* __restrict ny = ff.ny.data() + j0;
+          const double* __restrict nz = ff.nz.data() + j0;
+          const double* __restrict gxx = ff.gxx.data() + j0;
+          const double* __restrict gyy = ff.gyy.data() + j0;
+          const double* __restrict gzz = ff.gzz.data() + j0;
+          const double* __restrict gxy = ff.gxy.data() + j0;
+          const double* __restrict gxz = ff.gxz.data() + j0;
+          const double* __restrict gyz = ff.gyz.data() + j0;
+          const double* __restrict tr = ff.tr.data() + j0;
+          const double* __restrict ar = ff.area.data() + j0;
+          const double* __restrict n2 = ff.near2.data() + j0;
+#pragma omp simd
+          for (int c = 0; c < nc; ++c) {
+            const double X = x - cx[c], Y = y - cy[c], Z = z - cz[c];
+            const double r2 = X * X + Y * Y + Z * Z;
+            const double zn = X * nx[c] + Y * ny[c] + Z * nz[c];
+            const double q = gxx[c] * X * X + gyy[c] * Y * Y + gzz[c] * Z * Z +
+                             2.0 * (gxy[c] * X * Y + gxz[c] * X * Z + gyz[c] * Y * Z);
+            const double ir2 = 1.0 / r2, ir = std::sqrt(ir2);
+            const double ir3 = ir * ir2, ir5 = ir3 * ir2, ir7 = ir5 * ir2;
+            const double t = tr[c], a = ar[c];
+            ss[c] = a * ir + 1.5 * q * ir5 - 0.5 * t * ir3;
+            dd[c] = a * zn * ir3 + 1.5 * zn * (5.0 * q * ir7 - t * ir5);
+            rr[c] = r2 - n2[c];  // < 0: near field
+          }
+        }
+        // Near field and self terms: exact closed forms (dipole only for wake panels).
+        for (int b = 0; b < nb; ++b) {
+          const int self = self_active[i0 + b];
+          const Vec3 p(px[b], py[b], pz[b]);
+          for (int c = 0; c < nc; ++c) {
+            const int j = j0 + c;
+            if (j == self) {
+              const PanelInfluenceResult r = PanelSelfInfluence(m.geometry[active[j]], false);
+              dt[b][c] = r.dipole;
+              st[b][c] = r.source;
+            } else if (rt[b][c] < 0) {
+              if (target[j] >= 0) {
+                const PanelInfluenceResult r = PanelInfluence(m.geometry[active[j]], p, false, KernelMethod::kExact);
+                dt[b][c] = r.dipole;
+                st[b][c] = r.source;
+              } else {
+                dt[b][c] = PanelDipole(m.geometry[active[j]], p);
+              }
+            }
+          }
+        }
+        // Fold onto the key-blade unknowns / wake strips.
+        for (int c = 0; c < nc; ++c) {
+          const int t = target[j0 + c];
+          if (t >= 0) {
+            double* da = &d_acc[static_cast<std::size_t>(t) * B];
+            double* sa = &s_acc[static_cast<std::size_t>(t) * B];
+            for (int b = 0; b < B; ++b) {
+              da[b] += dt[b][c];
+              sa[b] += st[b][c];
+            }
+          } else {
+            double* wa = &w_acc[static_cast<std::size_t>(-1 - t) * B];
+            for (int b = 0; b < B; ++b) wa[b] += dt[b][c];
+          }
         }
       }
-      for (int u = 0; u < n; ++u) {
-        m.dipole(i, u) = d_row[u];
-        m.source(i, u) = s_row[u];
-        finite = finite && std::isfinite(d_row[u]) && std::isfinite(s_row[u]);
-      }
-      for (int s = 0; s < ns; ++s) {
-        m.wake(i, s) = w_row[s];
-        finite = finite && std::isfinite(w_row[s]);
-      }
+      // Column-major output: rows i0..i0+nb of column u are contiguous.
+      for (int u = 0; u < n; ++u)
+        for (int b = 0; b < nb; ++b) {
+          const double dv = d_acc[static_cast<std::size_t>(u) * B + b], sv = s_acc[static_cast<std::size_t>(u) * B + b];
+          m.dipole(i0 + b, u) = dv;
+          m.source(i0 + b, u) = sv;
+          finite = finite && std::isfinite(dv) && std::isfinite(sv);
+        }
+      for (int s2 = 0; s2 < ns; ++s2)
+        for (int b = 0; b < nb; ++b) {
+          const double wv = w_acc[static_cast<std::size_t>(s2) * B + b];
+          m.wake(i0 + b, s2) = wv;
+          finite = finite && std::isfinite(wv);
+        }
     }
   }
-  m.evaluations = static_cast<long long>(n) * static_cast<long long>(active.size());
+  m.evaluations = static_cast<long long>(n) * static_cast<long long>(na);
   if (!finite) return Status::Make(StatusCode::kNumericalError, "non-finite influence coefficient");
   return Status::Ok();
 }

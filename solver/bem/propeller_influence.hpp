@@ -8,8 +8,12 @@
 /// Collocation points = corner averages of the key-blade panels; the self term is the principal
 /// value of the dipole (the 2 pi is carried by the solver) and the closed-form source with z = 0.
 /// Also used with Z = 1 for a wing with a planar wake (the same PanelMesh layout).
-/// Kernels: PanelInfluence with KernelMethod::kAuto (exact below 3 panel diagonals, second-moment
-/// expansion beyond, kernels.hpp). Rows are assembled in parallel (OpenMP), each row over all panels.
+/// Kernels as KernelMethod::kAuto (exact below 3 panel diagonals, second-moment expansion beyond,
+/// kernels.hpp), evaluated as: blocks of 8 rows (OpenMP, dynamic) x chunks of 128 panels; the
+/// second-moment S and D of the whole chunk in one vectorised pass over structure-of-arrays panel
+/// data (S and D share R, R.n and R^T I R), then the near pairs overwritten by the exact closed forms
+/// (dipole only for wake panels, PanelDipole), then folded onto the unknowns / wake strips; the
+/// block's 8 rows of each column are written contiguously (column-major matrices).
 #pragma once
 
 #include <Eigen/Core>

@@ -4,15 +4,20 @@
 /// on-surface derivative of the integral equation).
 ///
 /// On key-blade surface panel (k, j) with unit chordwise tangent s (ring direction, k increasing:
-/// face TE -> LE -> back TE), unit spanwise tangent v (j increasing) and cos(theta) = s.v:
+/// face TE -> LE -> back TE) and unit spanwise tangent v (j increasing) of the panel itself
+/// (Panel::tangent_chord / tangent_span: mid-edge to mid-edge, in the panel plane) and
+/// cos(theta) = s.v:
 ///   dphi/ds, dphi/dv = slope at the panel of the quadratic through three consecutive panel values
-///   along the grid line, the abscissa being the arclength of the polyline through the panel
-///   control points (2nd order; one-sided at the TE ends of the ring and at the root and tip strips;
-///   linear when a line has only two panels). The ring runs continuously around the leading edge
-///   (face and back share the LE node), so the differences straddle the LE with the arclength around
-///   the section and the s-direction reversal of the face is built in (s is the ring tangent).
+///   along the grid line (2nd order; one-sided at the TE ends of the ring and at the root and tip
+///   strips; linear when a line has only two panels), the abscissa being the surface arclength
+///   between control points: |c_a - m| + |m - c_b| with m the midpoint of the shared edge. The
+///   ring runs continuously around the leading edge (face and back share the LE node), so the
+///   differences straddle the LE with the arclength around the section (FORMULATION 2.6; the
+///   straight chord between the two LE control points is ~40 % shorter at 20 panels per side).
 ///   q_s = V_in.s + dphi/ds, q_v = V_in.v + dphi/dv, and [D]
 ///   \f[ q_t = \frac{(q_s - \cos\theta\,q_v)\,s + (q_v - \cos\theta\,q_s)\,v}{\sin^2\theta}. \f]
+///   (s and v must lie in the panel plane: dotting V_in with a tangent that has a normal component
+///   adds (V_in.n)(t.n) to q_s, large at the LE where V_in.n ~ |V_in|.)
 /// The normal component of the total velocity vanishes by the boundary condition sigma = -V_in.n,
 /// so q = q_t. Caps and hub panels (not on the grid) get the tangential part of V_in only
 /// (no perturbation velocity); the force integration leaves the caps out (forces.hpp).

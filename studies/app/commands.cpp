@@ -1,5 +1,6 @@
 #include "studies/app/commands.hpp"
 
+#include "studies/app/bem_analyses.hpp"
 #include "studies/app/fem_analyses.hpp"
 
 #include <algorithm>
@@ -235,6 +236,7 @@ const std::map<std::string, AnalysisFunction>& Analyses() {
     t["static"] = StaticAnalysis;
     t["modal"] = ModalAnalysis;
     t["campbell"] = CampbellAnalysis;
+    t["open_water"] = OpenWaterAnalysis;
     return t;
   }();
   return table;

@@ -292,6 +292,13 @@ class Loader {
     } catch (const InputError& e) {
       throw LocateHere(e);
     }
+    if (cfg.analysis == "open_water") {
+      // The steady propeller BEM needs a propeller with its trailing wake (checked before any output).
+      if (cfg.geometry_kind != GeometryKind::kPropeller)
+        throw FailKey("case.analysis", "analysis 'open_water' needs geometry.kind: propeller");
+      if (!cfg.mesh.wake.enabled)
+        throw FailKey("mesh.wake.enabled", "analysis 'open_water' needs the trailing wake (mesh.wake.enabled: true)");
+    }
     cfg.material.youngs_modulus = Double("material.youngs_modulus");
     cfg.material.poisson_ratio = Double("material.poisson_ratio");
     cfg.material.density = Double("material.density");
@@ -305,6 +312,21 @@ class Loader {
     cfg.campbell.points = Int("campbell.points");
     cfg.campbell.orders = Int("campbell.orders");
     cfg.campbell.margin = Double("campbell.margin");
+    cfg.flow.advance_ratios = DoubleList("flow.advance_ratios");
+    cfg.flow.density = Double("flow.density");
+    cfg.bem.kutta = Str("bem.kutta") == "morino" ? KuttaKind::kMorino : KuttaKind::kPressure;
+    cfg.bem.friction_coefficient = Double("bem.friction_coefficient");
+    cfg.bem.kutta_tolerance = Double("bem.kutta_tolerance");
+    cfg.bem.kutta_max_iterations = Int("bem.kutta_max_iterations");
+    cfg.bem.repanel_wake = Bool("bem.repanel_wake");
+    cfg.output.cp_radii = DoubleList("output.cp_radii");
+    if (Has("output.reference_csv")) {
+      const std::filesystem::path rel = Str("output.reference_csv");
+      const std::filesystem::path ref = rel.is_absolute() ? rel : file_.parent_path() / rel;
+      if (!std::filesystem::is_regular_file(ref))
+        throw FailValue("output.reference_csv", -1, "cannot open '" + ref.string() + "'");
+      cfg.output.reference_csv = std::filesystem::absolute(ref).lexically_normal();
+    }
     cfg.resolved = Resolve(cfg);
     return cfg;
   }
@@ -405,6 +427,16 @@ class Loader {
       if (!value.IsSequence()) throw Fail(value, path, "expected a list of numbers, got " + Describe(value));
       if (value.size() == 0) throw Fail(value, path, "the list is empty");
       for (std::size_t i = 0; i < value.size(); ++i) {
+        if (path == "flow.advance_ratios" && value[i].IsScalar()) {
+          // J = V_A/(n D) <= 0 has no open-water meaning: say so rather than quote the interval.
+          const auto j = ParseDoubleText(value[i].Scalar());
+          if (j && std::isfinite(*j) && !(*j > 0)) {
+            throw Fail(value[i], path + "[" + std::to_string(i) + "]",
+                       "advance ratio J = " + value[i].Scalar() +
+                           " must be positive (J = V_A/(n D) > 0: a propeller advancing ahead; bollard pull J = 0 "
+                           "is not supported by the steady wake model)");
+          }
+        }
         CheckNumber(spec, value[i], path + "[" + std::to_string(i) + "]", false);
       }
       return;
@@ -491,6 +523,17 @@ class Loader {
     auto v = ParseIntText(Text(path));
     HF_VERIFY(v, "bad default of " << path);
     return static_cast<int>(*v);
+  }
+  /// A list of numbers as given, or the schema default ("[a, b, c]").
+  std::vector<double> DoubleList(const std::string& path) const {
+    std::vector<double> out;
+    const YAML::Node list = Has(path) ? values_.at(path) : YAML::Load(Text(path));
+    for (const auto& item : list) {
+      auto v = ParseDoubleText(item.Scalar());
+      HF_VERIFY(v, "bad list value of " << path);
+      out.push_back(*v);
+    }
+    return out;
   }
   bool Bool(const std::string& path) const {
     auto v = ParseBoolText(Text(path));
@@ -765,8 +808,16 @@ class Loader {
       if (StartsWith(k.path, propeller ? "geometry.foil." : "geometry.propeller.")) continue;
       if (k.path == kDistributionsFile) continue;  // the tables are written inline instead
       if (StartsWith(k.path, "mesh.wake.table_") && !Has(k.path)) continue;  // optional, no default
+      if (k.path == "output.reference_csv" && cfg.output.reference_csv.empty()) continue;  // optional
       YAML::Node value;
-      if (k.type == KeyType::kDoubleList) {
+      if (k.path == "output.reference_csv") {
+        value = cfg.output.reference_csv.string();  // absolute: the resolved file runs from anywhere
+      } else if (k.path == "flow.advance_ratios" || k.path == "output.cp_radii") {
+        value = YAML::Node(YAML::NodeType::Sequence);
+        for (double v : k.path == "flow.advance_ratios" ? cfg.flow.advance_ratios : cfg.output.cp_radii)
+          value.push_back(FormatNumber(v));
+        value.SetStyle(YAML::EmitterStyle::Flow);
+      } else if (k.type == KeyType::kDoubleList) {
         value = YAML::Node(YAML::NodeType::Sequence);
         if (StartsWith(k.path, "mesh.wake.")) {  // optional wake pitch table
           if (Has(k.path))

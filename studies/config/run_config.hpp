@@ -31,6 +31,10 @@ struct MaterialConfig {
 /// Operating condition (keys flow.*).
 struct FlowConfig {
   double rpm = 0.0;  ///< shaft speed n [rev/min], >= 0: centrifugal load and rotating prestress
+  /// Advance ratios J = V_A/(n D) of the open-water sweep, each > 0 (the BEM coefficients do not
+  /// depend on n, so rpm does not enter them).
+  std::vector<double> advance_ratios = {0.5, 0.6, 0.7, 0.833, 0.9, 1.0, 1.1};
+  double density = 1000.0;  ///< fluid density rho [kg/m^3], > 0
 };
 
 /// Structural loads besides rotation (keys loads.*).
@@ -55,9 +59,28 @@ struct CampbellConfig {
   double margin = 0.10;     ///< frequency-separation margin band drawn around each order, [0, 0.5)
 };
 
+/// Kutta condition of the steady BEM (key bem.kutta).
+enum class KuttaKind { kPressure, kMorino };
+
+/// Steady boundary element method options (keys bem.*; solver/bem/steady_solver.hpp).
+struct BemConfig {
+  KuttaKind kutta = KuttaKind::kPressure;  ///< iterative pressure Kutta or Morino's linear one
+  double friction_coefficient = 0.004;     ///< constant skin-friction C_f [-], [0, 0.05]
+  double kutta_tolerance = 1e-3;           ///< max |C_p(back TE) - C_p(face TE)| (C_p on n^2 D^2)
+  int kutta_max_iterations = 20;           ///< Newton iterations of the pressure Kutta condition
+  /// Re-panel the helical wake before solving (first panel = TE panel length, growth 1.25, at most
+  /// 15 deg; RepanelWake in solver/bem/propeller_influence.hpp).
+  bool repanel_wake = true;
+};
+
 /// What a run writes besides config.resolved.yaml and summary.json (keys output.*).
 struct OutputConfig {
   bool vtu = true;  ///< write panels.vtu and solid.vtu
+  /// r/R of the chordwise C_p table of open_water (cp_chordwise.csv), each in [0, 1].
+  std::vector<double> cp_radii = {0.3, 0.7, 0.9};
+  /// Reference open-water CSV overlaid on open_water.png (columns J and KTP or KT_total, optional
+  /// KQP or 10KQ_total, eta0); absolute, or empty for none.
+  std::filesystem::path reference_csv;
 };
 
 /// A validated case.
@@ -74,6 +97,7 @@ struct RunConfig {
   LoadsConfig loads;
   FemConfig fem;
   CampbellConfig campbell;
+  BemConfig bem;
   OutputConfig output;
   /// Every key of the schema that applies to this case, with its default filled in (written as
   /// config.resolved.yaml; loading it again gives the same RunConfig).

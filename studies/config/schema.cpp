@@ -18,6 +18,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::string Num(double v) { return FormatNumber(v); }
 
+std::string NumList(const std::vector<double>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + Num(v[i]);
+  return s + "]";
+}
+
 std::string Bool(bool b) { return b ? "true" : "false"; }
 
 Bound Incl(double v) { return {v, true}; }
@@ -53,6 +59,7 @@ std::vector<KeySpec> BuildSchema() {
   const LoadsConfig loads;
   const FemConfig fem;
   const CampbellConfig campbell;
+  const BemConfig bem;
   using T = KeyType;
   const std::string p = "geometry.propeller.";
   const std::string f = "geometry.foil.";
@@ -173,8 +180,12 @@ std::vector<KeySpec> BuildSchema() {
       K("material.density", T::kDouble, "density rho_s").Def(Num(material.density)).Units("kg/m^3")
           .Min(Excl(0)).Max(Excl(kInf)),
       // --- operating condition, loads, structural analysis ---------------------------------------
-      K("flow.rpm", T::kDouble, "shaft speed: centrifugal load and rotating prestress (static, modal)")
+      K("flow.rpm", T::kDouble, "shaft speed: centrifugal load and rotating prestress (static, modal); open_water: dimensional Delta phi only")
           .Def(Num(flow.rpm)).Units("rpm").Min(Incl(0)).Max(Excl(kInf)),
+      K("flow.advance_ratios", T::kDoubleList, "advance ratios J = V_A/(n D) of the open-water sweep (open_water)")
+          .Def(NumList(flow.advance_ratios)).Units("-").Min(Excl(0)).Max(Excl(kInf)),
+      K("flow.density", T::kDouble, "fluid density rho (open_water: forces; K_T, K_Q do not depend on it)")
+          .Def(Num(flow.density)).Units("kg/m^3").Min(Excl(0)).Max(Excl(kInf)),
       K("loads.face_pressure", T::kDouble, "uniform pressure on the face (pressure side), pushing towards the back")
           .Def(Num(loads.face_pressure)).Units("Pa").Min(Excl(-kInf)).Max(Excl(kInf)),
       K("fem.modes", T::kInt, "number of lowest natural modes (modal, campbell)").Def(std::to_string(fem.modes))
@@ -191,7 +202,22 @@ std::vector<KeySpec> BuildSchema() {
           .Def(std::to_string(campbell.orders)).Units("-").Min(Incl(1)).Max(Incl(60)),
       K("campbell.margin", T::kDouble, "frequency-separation margin band drawn around each order line")
           .Def(Num(campbell.margin)).Units("-").Min(Incl(0)).Max(Excl(0.5)),
+      K("bem.kutta", T::kEnum, "Kutta condition: iterative pressure Kutta (equal TE pressure) or Morino's dphi = phi+ - phi-")
+          .Def(bem.kutta == KuttaKind::kPressure ? "pressure" : "morino").Allowed({"pressure", "morino"}),
+      K("bem.friction_coefficient", T::kDouble, "constant skin-friction coefficient C_f of the viscous correction")
+          .Def(Num(bem.friction_coefficient)).Units("-").Min(Incl(0)).Max(Incl(0.05)),
+      K("bem.kutta_tolerance", T::kDouble, "pressure Kutta: max |Cp(back TE) - Cp(face TE)|, Cp on n^2 D^2")
+          .Def(Num(bem.kutta_tolerance)).Units("-").Min(Excl(0)).Max(Incl(1)),
+      K("bem.kutta_max_iterations", T::kInt, "pressure Kutta: Newton iterations before the point is not_converged")
+          .Def(std::to_string(bem.kutta_max_iterations)).Units("-").Min(Incl(0)).Max(Incl(200)),
+      K("bem.repanel_wake", T::kBool, "re-panel the helical wake (first panel = TE panel length, growth 1.25, <= 15 deg)")
+          .Def(Bool(bem.repanel_wake)),
       K("output.vtu", T::kBool, "write panels.vtu and solid.vtu").Def(Bool(output.vtu)),
+      K("output.cp_radii", T::kDoubleList, "r/R of the chordwise Cp table cp_chordwise.csv (open_water; nearest strip)")
+          .Def(NumList(output.cp_radii)).Units("-").Min(Incl(0)).Max(Incl(1)),
+      K("output.reference_csv", T::kString,
+        "reference open-water CSV (columns J, KTP|KT_total, KQP|10KQ_total, eta0) overlaid on open_water.png, relative to the case file")
+          .Note("none"),
   };
   return s;
 }

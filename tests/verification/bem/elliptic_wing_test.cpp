@@ -99,7 +99,9 @@ Wing EllipticWing(double span, double aspect_ratio, double t_over_c, int n, int 
   return w;
 }
 
-double LiftCoefficient(const SteadyLiftingSolver& solver, double area, double alpha_deg, KuttaCondition kutta) {
+/// Pressure-integrated C_L; *cl_kj (optional) = the Kutta-Joukowski C_L from the TE potential jumps.
+double LiftCoefficient(const SteadyLiftingSolver& solver, double area, double alpha_deg, KuttaCondition kutta,
+                       double* cl_kj = nullptr) {
   const double a = alpha_deg * kPi / 180, u = 1.0;
   const Vec3 v(u * std::cos(a), 0, u * std::sin(a));
   std::vector<Vec3> v_in(solver.size(), v);
@@ -127,6 +129,7 @@ double LiftCoefficient(const SteadyLiftingSolver& solver, double area, double al
     }
   }
   std::printf("  alpha %.1f: C_L(Kutta-Joukowski) %.5f\n", alpha_deg, 2 * gamma_dy / (u * area));
+  if (cl_kj) *cl_kj = 2 * gamma_dy / (u * area);
   return (f.z() * std::cos(a) - f.x() * std::sin(a)) / (0.5 * opt.rho * u * u * area);
 }
 
@@ -143,7 +146,7 @@ TEST(EllipticWing, MeshIsClosedWithOutwardNormals) {
 
 TEST(EllipticWing, LiftSlopeMatchesLiftingLine) {
   const double ar = 8.0;
-  const int nwing = 40;  // per side; at 20 per side the LE-resolution error gives +15 % (see report)
+  const int nwing = 40;  // per side
   const Wing w = EllipticWing(1.0, ar, 0.04, nwing, 24);
   SteadyLiftingSolver solver(w.mesh);
   ASSERT_TRUE(solver.status().ok()) << solver.status().message;
@@ -158,6 +161,32 @@ TEST(EllipticWing, LiftSlopeMatchesLiftingLine) {
   EXPECT_NEAR(slope / reference, 1.0, 0.05);
   // Symmetric section: C_L(alpha) linear through 0; C_L(4)/C_L(2) = 2 within 1 % (small-alpha linearity).
   EXPECT_NEAR(cl4 / cl2, 2.0, 0.02);
+}
+
+// Fast diagnostic of the surface-velocity differencing (FORMULATION 2.6): at 20 panels per side
+// the pressure-integrated lift must agree with the circulation (Kutta-Joukowski) lift and with the
+// 40-per-side slope of LiftSlopeMatchesLiftingLine. Before the fix of the tangential-velocity
+// formula (inflow projected on a tangent with a normal component; straight chord instead of the
+// surface arclength between the two LE control points) this case gave pressure C_L(4 deg) 0.4010
+// vs Kutta-Joukowski 0.3399 (+18 %) and a slope +15 % above lifting line; measured after the fix:
+// C_L 0.3510 vs 0.3399 (+3.3 %), slope 5.021 /rad (40 per side: 4.960 /rad, +1.2 %).
+TEST(EllipticWing, PressureLiftConsistentAt20PerSide) {
+  const double ar = 8.0;
+  const Wing w = EllipticWing(1.0, ar, 0.04, 20, 24);
+  SteadyLiftingSolver solver(w.mesh);
+  ASSERT_TRUE(solver.status().ok()) << solver.status().message;
+  double kj2 = 0, kj4 = 0;
+  const double cl2 = LiftCoefficient(solver, w.area, 2.0, KuttaCondition::kPressure, &kj2);
+  const double cl4 = LiftCoefficient(solver, w.area, 4.0, KuttaCondition::kPressure, &kj4);
+  const double slope = (cl4 - cl2) / (2.0 * kPi / 180);
+  std::printf("elliptic wing 20 per side: C_L(4) pressure %.5f, Kutta-Joukowski %.5f (%+.2f %%), slope %.4f /rad\n",
+              cl4, kj4, 100 * (cl4 / kj4 - 1), slope);
+  // Pressure vs circulation lift at the coarse grid: within 5 % (second-order discretisation
+  // error; 0.8 % at 40 per side).
+  EXPECT_NEAR(cl4 / kj4, 1.0, 0.05);
+  EXPECT_NEAR(cl2 / kj2, 1.0, 0.05);
+  // Slope within 3 % of the 40-per-side value 4.9596 /rad (LiftSlopeMatchesLiftingLine).
+  EXPECT_NEAR(slope / 4.9596, 1.0, 0.03);
 }
 
 }  // namespace

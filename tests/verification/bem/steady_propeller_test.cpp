@@ -3,7 +3,10 @@
 // (shared/data/dtmb4119/open_water_propan_inviscid_panel.csv, column KTP = blade thrust of all 3
 // blades; PROPAN has a hub, we close the blade root with a root cap: hub not modelled).
 // Mesh: test::Dtmb4119() (tip cut 0.995), NC x MR cosine chordwise / half-cosine to the tip,
-// root cap, geometric-pitch wake of 3 revolutions re-panelled by RepanelWake (first panel = TE
+// root cap (as studies/cases/dtmb4119_open_water.yaml) or, for the like-for-like comparison with
+// PROPAN (whose blade K_T is computed with a hub sector), the mesher's hub (8 x 8 x 8 sector
+// panels): without the hub K_T is 1-4 % lower at J = 0.5-0.7 and higher at J >= 1 (the root
+// unloads), with it 40x20 is within 1.1 % of PROPAN at J = 0.5-0.9; geometric-pitch wake of 3 revolutions re-panelled by RepanelWake (first panel = TE
 // panel length, growth 1.25, at most 15 deg).
 #include <gtest/gtest.h>
 
@@ -19,13 +22,14 @@
 namespace hf {
 namespace {
 
-PanelMesh Mesh4119(int nc, int mr, double revolutions = 3.0) {
+PanelMesh Mesh4119(int nc, int mr, bool hub = false, double revolutions = 3.0) {
   const PropellerSurface surf(test::Dtmb4119());
   MeshOptions o;
   o.chordwise_panels = nc;
   o.spanwise_panels = mr;
   o.spanwise_spacing = Spacing::kHalfCosineTip;
-  o.root_cap = true;
+  o.root_cap = !hub;
+  o.hub.enabled = hub;
   o.wake.revolutions = revolutions;
   o.wake.panel_angle_deg = 6.0;
   const PanelMesh raw = BuildPanelMesh(surf, o);
@@ -45,7 +49,8 @@ std::map<double, std::pair<double, double>> Propan() {
 }
 
 TEST(SteadyPropeller, Dtmb4119KtWithinPropan40x20) {
-  const PanelMesh mesh = Mesh4119(40, 20);
+ for (bool hub : {true, false}) {
+  const PanelMesh mesh = Mesh4119(40, 20, hub);
   SteadyPropellerSolver solver(mesh, 0.3048);
   ASSERT_TRUE(solver.status().ok()) << solver.status().message;
   const auto ref = Propan();
@@ -56,9 +61,9 @@ TEST(SteadyPropeller, Dtmb4119KtWithinPropan40x20) {
     opt.kutta = KuttaCondition::kMorino;
     ASSERT_TRUE(solver.Solve(J, opt, &morino).ok());
     const double kt_ref = ref.at(J).first, kq_ref = ref.at(J).second;
-    std::printf("40x20 J %.3f: KT %.5f (PROPAN %.5f, %+.2f %%) 10KQ %.5f (PROPAN %.5f, %+.2f %%) | Morino KT %.5f "
+    std::printf("40x20 %s J %.3f: KT %.5f (PROPAN %.5f, %+.2f %%) 10KQ %.5f (PROPAN %.5f, %+.2f %%) | Morino KT %.5f "
                 "10KQ %.5f | friction KT %.5f 10KQ %.5f | IPK it %d res %.1e\n",
-                J, ipk.kt_inviscid, kt_ref, 100 * (ipk.kt_inviscid / kt_ref - 1), 10 * ipk.kq_inviscid, 10 * kq_ref,
+                hub ? "hub" : "cap", J, ipk.kt_inviscid, kt_ref, 100 * (ipk.kt_inviscid / kt_ref - 1), 10 * ipk.kq_inviscid, 10 * kq_ref,
                 100 * (ipk.kq_inviscid / kq_ref - 1), morino.kt_inviscid, 10 * morino.kq_inviscid, ipk.kt, 10 * ipk.kq,
                 ipk.flow.kutta_iterations, ipk.flow.kutta_residual);
     // H6: inviscid K_T within 3 % of PROPAN (KTP) at J = 0.7-0.9.
@@ -70,6 +75,7 @@ TEST(SteadyPropeller, Dtmb4119KtWithinPropan40x20) {
     EXPECT_LT(ipk.kt, ipk.kt_inviscid);
     EXPECT_GT(ipk.kq, ipk.kq_inviscid);
   }
+ }
 }
 
 TEST(SteadyPropeller, BadInputAndNonConvergenceGiveStatus) {
@@ -92,47 +98,50 @@ TEST(SteadyPropeller, BadInputAndNonConvergenceGiveStatus) {
   EXPECT_EQ(bad.status().code, StatusCode::kInvalidInput);
 }
 
-// KNOWN FAILING, disabled with its reason (issue 4 stays open until it passes): the K_T change
-// between 40x20 and 60x30 is 1.15 % against the < 0.5 % target (measured 2026-12-12: 0.15556 ->
-// 0.15377). Likely cause: the leading edge is under-resolved by the surface-velocity differencing
-// (Cp ~ -80 at the LE at J = 0.5 on 40x20; the elliptic wing's pressure-integrated lift is +15 %
-// at 20 panels per side). Re-enable when the LE treatment is improved.
-TEST(SteadyPropeller, DISABLED_Dtmb4119GridConvergenceLong) {
+// Was 1.15 % (0.15556 -> 0.15377) with the earlier surface-velocity formula (inflow dotted with
+// a tangent that had a normal component; straight chord between the two LE control points).
+// Measured 2026-12-12 after the fix, J = 0.833: root cap 0.15714 / 0.15423 / 0.15349 (80x40:
+// 0.15314), change 0.48 %; hub 0.15617 / 0.15459 / 0.15416 (80x40: 0.15393), change 0.28 %.
+TEST(SteadyPropeller, Dtmb4119GridConvergenceLong) {
+ for (bool hub : {false, true}) {
   std::vector<double> kt;
   for (auto [nc, mr] : std::vector<std::pair<int, int>>{{20, 10}, {40, 20}, {60, 30}}) {
-    const PanelMesh mesh = Mesh4119(nc, mr);
+    const PanelMesh mesh = Mesh4119(nc, mr, hub);
     SteadyPropellerSolver solver(mesh, 0.3048);
     ASSERT_TRUE(solver.status().ok());
     OpenWaterPoint p;
     ASSERT_TRUE(solver.Solve(0.833, SteadyOptions{}, &p).ok());
     kt.push_back(p.kt_inviscid);
-    std::printf("grid %dx%d J 0.833: KT %.5f 10KQ %.5f (assembly %.2f s, LU %.2f s)\n", nc, mr, p.kt_inviscid,
+    std::printf("grid %dx%d %s J 0.833: KT %.5f 10KQ %.5f (assembly %.2f s, LU %.2f s)\n", nc, mr,
+                hub ? "hub" : "cap", p.kt_inviscid,
                 10 * p.kq_inviscid, solver.lifting().assembly_seconds(), solver.lifting().factor_seconds());
   }
   const double change = std::abs(kt[2] / kt[1] - 1);
-  std::printf("K_T change 40x20 -> 60x30: %.3f %%\n", 100 * change);
+  std::printf("K_T change 40x20 -> 60x30 (%s): %.3f %%\n", hub ? "hub" : "root cap", 100 * change);
   // H6 / FORMULATION 2.10: K_T change between the two finest grids < 0.5 %.
   EXPECT_LT(change, 0.005);
+ }
 }
 
 TEST(SteadyPropeller, Dtmb4119WakeAndSweepLong) {
   const auto ref = Propan();
-  const PanelMesh mesh3 = Mesh4119(60, 30);
+  const PanelMesh mesh3 = Mesh4119(60, 30);  // root cap
   SteadyPropellerSolver s3(mesh3, 0.3048);
   OpenWaterPoint p3;
   ASSERT_TRUE(s3.Solve(0.833, SteadyOptions{}, &p3).ok());
   const std::vector<double> kt = {0.0, 0.0, p3.kt_inviscid};
 
   // Wake length 3 vs 5 revolutions at 60x30 (reported, bound 0.5 %).
-  const PanelMesh mesh5 = Mesh4119(60, 30, 5.0);
+  const PanelMesh mesh5 = Mesh4119(60, 30, false, 5.0);
   SteadyPropellerSolver s5(mesh5, 0.3048);
   OpenWaterPoint p5;
   ASSERT_TRUE(s5.Solve(0.833, SteadyOptions{}, &p5).ok());
   std::printf("wake 5 rev: KT %.5f (3 rev %.5f, %+.3f %%)\n", p5.kt_inviscid, kt[2], 100 * (p5.kt_inviscid / kt[2] - 1));
   EXPECT_NEAR(p5.kt_inviscid / kt[2], 1.0, 0.005);
 
-  // Open-water sweep at 60x30 (one geometry, one LU).
-  const PanelMesh mesh60 = Mesh4119(60, 30);
+  // Open-water sweep at 60x30 (one geometry, one LU), with the hub as PROPAN (without it J = 0.7
+  // is -3.0 % at 60x30, see the file comment).
+  const PanelMesh mesh60 = Mesh4119(60, 30, true);
   SteadyPropellerSolver solver(mesh60, 0.3048);
   for (double J : {0.5, 0.6, 0.7, 0.833, 0.9, 1.0, 1.1}) {
     OpenWaterPoint p, m;
