@@ -1,5 +1,7 @@
 #include "studies/app/bem_analyses.hpp"
 
+#include "studies/app/plots.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -53,13 +55,6 @@ std::vector<double> StripRadii(const PropellerSurface& surface, const PanelMesh&
   for (int j = 0; j + 1 < static_cast<int>(mesh.eta.size()); ++j)
     r.push_back(0.5 * (surface.RadiusRatio(mesh.eta[j]) + surface.RadiusRatio(mesh.eta[j + 1])));
   return r;
-}
-
-void Plot(AnalysisContext& ctx, const std::string& args) {
-  const std::string script = std::string(HF_SOURCE_DIR) + "/scripts/plots/open_water.py";
-  const std::string cmd = "/usr/bin/python3 '" + script + "' " + args + " > /dev/null 2>&1";
-  if (std::system(cmd.c_str()) != 0)
-    ctx.out << "  warning     : open_water.png could not be made (needs /usr/bin/python3 with python3-matplotlib)\n";
 }
 
 }  // namespace
@@ -269,7 +264,9 @@ Status OpenWaterAnalysis(AnalysisContext& ctx) {
   std::string args = "'" + (ctx.out_dir / "open_water.csv").string() + "' --out '" +
                      (ctx.out_dir / "open_water.png").string() + "' --title 'Open water: " + c.name + "'";
   if (!c.output.reference_csv.empty()) args += " --reference '" + c.output.reference_csv.string() + "'";
-  Plot(ctx, args);
+  RunPlotScript("open_water.py", args, "open_water.png", ctx.out);
+  RunPlotScript("blade_loading.py", "'" + ctx.out_dir.string() + "' --title '" + c.name + "'",
+                "circulation.png and cp_chordwise.png", ctx.out);
 
   ctx.out << "  open_water  : " << js.size() << " advance ratios, " << solver.lifting().size() << " unknowns, "
           << layout.strips() << " wake strips, " << (opt.kutta == KuttaCondition::kMorino ? "Morino" : "pressure")

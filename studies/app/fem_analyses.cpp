@@ -1,5 +1,7 @@
 #include "studies/app/fem_analyses.hpp"
 
+#include "studies/app/plots.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
@@ -84,14 +86,6 @@ std::string Fmt(double v, int digits = 5) {
   std::ostringstream os;
   os << std::setprecision(digits) << v;
   return os.str();
-}
-
-/// Writes the plot with Debian's matplotlib; a missing interpreter or package is a warning only.
-void Plot(AnalysisContext& ctx, const std::string& args) {
-  const std::string script = std::string(HF_SOURCE_DIR) + "/scripts/plots/campbell.py";
-  const std::string cmd = "/usr/bin/python3 '" + script + "' " + args + " > /dev/null 2>&1";
-  if (std::system(cmd.c_str()) != 0)
-    ctx.out << "  warning     : the plot could not be made (needs /usr/bin/python3 with python3-matplotlib)\n";
 }
 
 /// The assembler of the case's solid mesh; a bad element (negative Jacobian, named) is a status.
@@ -240,9 +234,10 @@ Status CampbellAnalysis(AnalysisContext& ctx) {
   ctx.summary["campbell"] = {{"rpm_max", c.campbell.rpm_max}, {"points", c.campbell.points}, {"blades", z},
                              {"orders", c.campbell.orders}, {"margin", c.campbell.margin},
                              {"tracking", "MAC against the previous speed"}};
-  Plot(ctx, "'" + (ctx.out_dir / "campbell.csv").string() + "' --blades " + std::to_string(z) + " --out '" +
+  RunPlotScript("campbell.py", "'" + (ctx.out_dir / "campbell.csv").string() + "' --blades " + std::to_string(z) + " --out '" +
                 (ctx.out_dir / "campbell.png").string() + "' --orders " + std::to_string(c.campbell.orders) +
-                " --margin " + Fmt(c.campbell.margin) + " --title 'Campbell diagram: " + c.name + " (dry)'");
+                " --margin " + Fmt(c.campbell.margin) + " --title 'Campbell diagram: " + c.name + " (dry)'",
+                "campbell.png", ctx.out);
   ctx.out << "  campbell    : " << nm << " modes at " << rpm.size() << " speeds up to " << c.campbell.rpm_max
           << " rpm (campbell.csv, campbell.png)\n";
   for (int j = 0; j < nm; ++j)
