@@ -1,6 +1,7 @@
 #include "solver/bem/steady_solver.hpp"
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -19,6 +20,22 @@ double Seconds(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 SteadyLiftingSolver::SteadyLiftingSolver(const PanelMesh& mesh) : mesh_(&mesh) {
+  // Degenerate input first: a panel of zero (or non-finite) area has no normal and would give NaN
+  // influence coefficients. Collapsed-edge panels (triangles) have a positive area and are fine.
+  double max_area = 0;
+  for (const Panel& p : mesh.panels) max_area = std::max(max_area, std::isfinite(p.area) ? p.area : 0.0);
+  for (std::size_t i = 0; i < mesh.panels.size(); ++i) {
+    const Panel& p = mesh.panels[i];
+    if (p.kind == PanelKind::kWake || p.blade == 0 || p.kind == PanelKind::kHub) {
+      if (!(std::isfinite(p.area) && p.area > 1e-12 * max_area)) {
+        std::ostringstream os;
+        os << "panel " << i << " (kind " << static_cast<int>(p.kind) << ", blade " << p.blade << ", strip " << p.strip
+           << ", index " << p.chord_index << ") has zero area " << p.area << " m^2: degenerate geometry";
+        status_ = Status::Make(StatusCode::kInvalidInput, os.str());
+        return;
+      }
+    }
+  }
   status_ = MakeKeyBladeLayout(mesh, &layout_);
   if (!status_.ok()) return;
   auto t0 = std::chrono::steady_clock::now();

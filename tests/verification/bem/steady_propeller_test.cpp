@@ -96,6 +96,14 @@ TEST(SteadyPropeller, BadInputAndNonConvergenceGiveStatus) {
   no_wake.wake_panels_per_strip = 0;
   SteadyPropellerSolver bad(no_wake, 0.3048);
   EXPECT_EQ(bad.status().code, StatusCode::kInvalidInput);
+  // A zero-area panel (its four corners collapsed onto one point) is refused with a status naming
+  // the panel, before any influence coefficient is computed (no NaN).
+  PanelMesh degenerate = Mesh4119(20, 10);
+  for (int v : degenerate.panels[5].nodes) degenerate.nodes[v] = degenerate.nodes[degenerate.panels[5].nodes[0]];
+  UpdatePanelGeometry(degenerate);
+  SteadyPropellerSolver sz(degenerate, 0.3048);
+  EXPECT_EQ(sz.status().code, StatusCode::kInvalidInput);
+  EXPECT_NE(sz.status().message.find("zero area"), std::string::npos) << sz.status().message;
 }
 
 // Was 1.15 % (0.15556 -> 0.15377) with the earlier surface-velocity formula (inflow dotted with
