@@ -186,6 +186,22 @@ constexpr int kPanelChunk = 128; ///< panels per chunk (their far-field data ~15
 
 }  // namespace
 
+Status MakeMeshPanelGeometry(const PanelMesh& mesh, int p, PanelGeometry* geometry) {
+  const Panel& q = mesh.panels[p];
+  std::array<Vec3, 4> c;
+  for (int a = 0; a < 4; ++a) {
+    c[a] = mesh.nodes[q.nodes[a]];
+    if (!c[a].allFinite()) return Status::Make(StatusCode::kInvalidInput, "non-finite node in panel " + std::to_string(p));
+  }
+  try {
+    *geometry = MakePanelGeometry(c);
+  } catch (const Error& e) {
+    return Status::Make(StatusCode::kInvalidInput, "panel " + std::to_string(p) + " (kind " +
+                                                       std::to_string(static_cast<int>(q.kind)) + "): " + e.what());
+  }
+  return Status::Ok();
+}
+
 Status AssembleKeyBladeMatrices(const PanelMesh& mesh, const KeyBladeLayout& layout,
                                 KeyBladeMatrices* out) {
   KeyBladeMatrices& m = *out;
@@ -197,22 +213,8 @@ Status AssembleKeyBladeMatrices(const PanelMesh& mesh, const KeyBladeLayout& lay
   for (int p = 0; p < np; ++p)
     if (layout.fold[p] >= 0 || layout.wake_strip[p] >= 0) active.push_back(p);
   m.geometry.assign(np, PanelGeometry{});
-  for (int p : active) {
-    const Panel& q = mesh.panels[p];
-    std::array<Vec3, 4> c;
-    for (int a = 0; a < 4; ++a) {
-      c[a] = mesh.nodes[q.nodes[a]];
-      if (!c[a].allFinite())
-        return Status::Make(StatusCode::kInvalidInput, "non-finite node in panel " + std::to_string(p));
-    }
-    try {
-      m.geometry[p] = MakePanelGeometry(c);
-    } catch (const Error& e) {
-      return Status::Make(StatusCode::kInvalidInput,
-                          "panel " + std::to_string(p) + " (kind " + std::to_string(static_cast<int>(q.kind)) +
-                              "): " + e.what());
-    }
-  }
+  for (int p : active)
+    if (Status st = MakeMeshPanelGeometry(mesh, p, &m.geometry[p]); !st.ok()) return st;
   m.points.resize(n);
   for (int u = 0; u < n; ++u) m.points[u] = m.geometry[layout.unknown_panel[u]].center;
   const int na = static_cast<int>(active.size());

@@ -44,6 +44,10 @@ struct KeyBladeLayout {
 /// trailing edge, or a blade whose panels do not match the key blade's.
 Status MakeKeyBladeLayout(const PanelMesh& mesh, KeyBladeLayout* layout);
 
+/// Kernel geometry of mesh panel p (its four corners); a non-finite node or a panel the kernels
+/// reject gives kInvalidInput naming the panel and its kind.
+Status MakeMeshPanelGeometry(const PanelMesh& mesh, int p, PanelGeometry* geometry);
+
 /// Re-panelling of the helical wake of a propeller mesh (FORMULATION 2.3: "the first wake panel
 /// length ~ TE panel length"): the mesher's wake has a constant panel angle (6 deg by default, a
 /// first panel 10-30 times longer than the cosine-spaced TE panel); K_T moved by 2 % between 6 and

@@ -39,18 +39,9 @@ Status AssembleKeyBladeVelocityAt(const PanelMesh& mesh, const KeyBladeLayout& l
   active.reserve(np);
   for (int p = 0; p < np; ++p) {
     if (layout.fold[p] < 0 && layout.wake_strip[p] < 0) continue;
-    const Panel& q = mesh.panels[p];
-    std::array<Vec3, 4> c;
-    for (int a = 0; a < 4; ++a) {
-      c[a] = mesh.nodes[q.nodes[a]];
-      if (!c[a].allFinite())
-        return Status::Make(StatusCode::kInvalidInput, "non-finite node in panel " + std::to_string(p));
-    }
-    try {
-      geom.push_back(MakePanelGeometry(c));
-    } catch (const Error& e) {
-      return Status::Make(StatusCode::kInvalidInput, "panel " + std::to_string(p) + ": " + e.what());
-    }
+    PanelGeometry g;
+    if (Status st = MakeMeshPanelGeometry(mesh, p, &g); !st.ok()) return st;
+    geom.push_back(g);
     active.push_back(p);
     target.push_back(layout.fold[p] >= 0 ? layout.fold[p] : -1 - layout.wake_strip[p]);
   }
