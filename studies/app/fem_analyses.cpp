@@ -88,24 +88,44 @@ std::string Fmt(double v, int digits = 5) {
   return os.str();
 }
 
-/// The assembler of the case's solid mesh; a bad element (negative Jacobian, named) is a status.
-Status MakeAssembler(const AnalysisContext& ctx, const Material& mat, std::unique_ptr<Assembler>& as) {
-  try {
-    as = std::make_unique<Assembler>(ctx.meshes.solid, mat);
-  } catch (const InputError& e) {
-    return Status::Make(StatusCode::kInvalidInput, e.what());
+/// The case's structural model: material, assembler and the matrices every analysis needs.
+/// Built in place (the assembler references the material); a bad element (negative Jacobian,
+/// named) is a status, not an exception.
+struct StructuralModel {
+  explicit StructuralModel(const AnalysisContext& ctx, bool with_mass)
+      : material(MakeMaterial(ctx.config)) {
+    try {
+      as = std::make_unique<Assembler>(ctx.meshes.solid, material);
+    } catch (const InputError& e) {
+      status = Status::Make(StatusCode::kInvalidInput, e.what());
+      return;
+    }
+    K = as->Stiffness();
+    if (with_mass) M = as->Mass();
   }
-  return Status::Ok();
-}
+  StructuralModel(const StructuralModel&) = delete;
+  StructuralModel& operator=(const StructuralModel&) = delete;
+  /// fem.modes, capped below the number of free DOFs.
+  ModalOptions Modes(const RunConfig& c) const {
+    ModalOptions mo;
+    mo.num_modes = std::min<int>(c.fem.modes, static_cast<int>(K.rows()) - 1);
+    return mo;
+  }
+
+  IsotropicMaterial material;
+  std::unique_ptr<Assembler> as;
+  SparseMatrix K, M;
+  Status status;
+};
 
 }  // namespace
 
 Status StaticAnalysis(AnalysisContext& ctx) {
   const RunConfig& c = ctx.config;
-  const IsotropicMaterial mat = MakeMaterial(c);
-  std::unique_ptr<Assembler> as;
-  if (Status st = MakeAssembler(ctx, mat, as); !st.ok()) return st;
-  const SparseMatrix K = as->Stiffness();
+  const StructuralModel model(ctx, false);
+  if (!model.status.ok()) return model.status;
+  const Assembler* as = model.as.get();
+  const SparseMatrix& K = model.K;
   Eigen::VectorXd f = Eigen::VectorXd::Zero(K.rows());
   if (c.loads.face_pressure != 0.0) f += FacePressureLoad(*as, ctx.meshes.solid, c.loads.face_pressure);
   Eigen::VectorXd u;
@@ -159,14 +179,13 @@ Status StaticAnalysis(AnalysisContext& ctx) {
 
 Status ModalAnalysis(AnalysisContext& ctx) {
   const RunConfig& c = ctx.config;
-  const IsotropicMaterial mat = MakeMaterial(c);
-  std::unique_ptr<Assembler> as;
-  if (Status st = MakeAssembler(ctx, mat, as); !st.ok()) return st;
-  const SparseMatrix K = as->Stiffness(), M = as->Mass();
+  const StructuralModel model(ctx, true);
+  if (!model.status.ok()) return model.status;
+  const Assembler* as = model.as.get();
+  const SparseMatrix &K = model.K, &M = model.M;
   const RotatingState rs = RotatingStiffness(*as, K, Rotation(c, c.flow.rpm));
   if (!rs.status.ok()) return rs.status;
-  ModalOptions mo;
-  mo.num_modes = std::min<int>(c.fem.modes, static_cast<int>(K.rows()) - 1);
+  const ModalOptions mo = model.Modes(c);
   const ModalResult r = SolveModal(rs.K_eff, M, mo);
   if (!r.status.ok()) return r.status;
   Eigen::Vector3d span, thick;
@@ -203,14 +222,13 @@ Status ModalAnalysis(AnalysisContext& ctx) {
 
 Status CampbellAnalysis(AnalysisContext& ctx) {
   const RunConfig& c = ctx.config;
-  const IsotropicMaterial mat = MakeMaterial(c);
-  std::unique_ptr<Assembler> as;
-  if (Status st = MakeAssembler(ctx, mat, as); !st.ok()) return st;
-  const SparseMatrix K = as->Stiffness(), M = as->Mass();
+  const StructuralModel model(ctx, true);
+  if (!model.status.ok()) return model.status;
+  const Assembler* as = model.as.get();
+  const SparseMatrix &K = model.K, &M = model.M;
   std::vector<double> rpm;
   for (int i = 0; i < c.campbell.points; ++i) rpm.push_back(c.campbell.rpm_max * i / (c.campbell.points - 1));
-  ModalOptions mo;
-  mo.num_modes = std::min<int>(c.fem.modes, static_cast<int>(K.rows()) - 1);
+  const ModalOptions mo = model.Modes(c);
   const CampbellResult r = CampbellSweep(*as, K, M, rpm, mo, Rotation(c, 0.0));
   if (!r.status.ok()) return r.status;
   const int nm = static_cast<int>(r.frequencies_hz.cols());
