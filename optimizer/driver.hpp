@@ -32,6 +32,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <atomic>
 #include <limits>
 #include <string>
 #include <vector>
@@ -83,6 +84,9 @@ struct DriverOptions {
   int max_consecutive_failures = 20;
   /// Let the library print its iteration log (Ipopt print_level 5; NLopt prints nothing).
   bool verbose = false;
+  /// Set (e.g. by a SIGINT handler) to stop the run cleanly: the evaluation under way finishes, the
+  /// next one is refused and the run ends with kInterrupted. Not owned; null = never.
+  const std::atomic<bool>* interrupt = nullptr;
 
   /// False with the field, its value and the violated range in `why`.
   bool Validate(std::string* why) const;

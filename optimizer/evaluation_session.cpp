@@ -55,6 +55,8 @@ void EvaluationSession::RequestStop(Status why) noexcept {
 }
 
 const Evaluation* EvaluationSession::Evaluate(const double* z, bool with_gradients) noexcept {
+  if (options_.interrupt && options_.interrupt->load())
+    RequestStop(Status::Make(StatusCode::kInterrupted, "interrupted on request (Ctrl-C): every evaluation so far is kept"));
   if (stop_requested_) return nullptr;
   try {
     for (int k = 0; k < num_free(); ++k) z_scratch_[k] = z[k];

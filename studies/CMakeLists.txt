@@ -14,7 +14,7 @@ target_compile_definitions(hf_config INTERFACE HF_HYDROFLEX_EXE="$<TARGET_FILE:h
 
 file(GLOB hydroflex_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(hydroflex ${hydroflex_sources})
-target_link_libraries(hydroflex PRIVATE hf_config hf_fem hf_bem hf_coupling CLI11::CLI11)
+target_link_libraries(hydroflex PRIVATE hf_config hf_fem hf_bem hf_coupling hf_opt CLI11::CLI11)
 set_target_properties(hydroflex PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 hf_set_warnings(hydroflex)
 

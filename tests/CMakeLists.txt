@@ -49,6 +49,7 @@ endif()
 
 if(TARGET hf_opt)
   hf_add_test_folder(optimizer_tests unit/optimizer LIBS hf_opt LABEL unit)
+  hf_add_test_folder(optimizer_verification_tests verification/optimizer LIBS hf_opt LABEL verification)
 endif()
 
 if(HF_BUILD_BENCHMARKS)

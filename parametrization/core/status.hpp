@@ -16,6 +16,7 @@ enum class StatusCode {
   kInvalidInput,
   kNumericalError,   ///< NaN/Inf produced, or another numerical breakdown
   kFailure,          ///< anything else
+  kInterrupted,      ///< stopped on request (Ctrl-C); what was computed is kept
 };
 
 /// Short snake_case name used in summary.json ("ok", "not_converged", ...).
@@ -28,6 +29,7 @@ constexpr std::string_view StatusName(StatusCode c) {
     case StatusCode::kInvalidInput: return "invalid_input";
     case StatusCode::kNumericalError: return "numerical_error";
     case StatusCode::kFailure: return "failure";
+    case StatusCode::kInterrupted: return "interrupted";
   }
   return "failure";
 }

@@ -43,11 +43,11 @@ const RadialDistribution& Distribution(const PropellerParams& p, BladeQuantity q
   return Distribution(const_cast<PropellerParams&>(p), q);
 }
 
-DesignVector::DesignVector(PropellerParams baseline, std::vector<DesignVariable> variables)
+DesignVector::DesignVector(PropellerParams baseline, std::vector<BladeVariable> variables)
     : base_(std::move(baseline)), vars_(std::move(variables)) {
   for (std::size_t i = 0; i < vars_.size(); ++i) {
     const auto& v = vars_[i];
-    const std::string key = "optimizer.variables[" + std::to_string(i) + "]";
+    const std::string key = "optimize.variables[" + std::to_string(i) + "]";
     HF_INPUT_CHECK(!v.name.empty(), key + ".name", "design variable " << i << " has no name");
     for (std::size_t j = 0; j < i; ++j)
       HF_INPUT_CHECK(vars_[j].name != v.name, key + ".name", "design variable name '" << v.name << "' is used twice");
@@ -84,19 +84,28 @@ PropellerParams DesignVector::Apply(const std::vector<double>& x) const {
   PropellerParams p = base_;
   for (std::size_t i = 0; i < vars_.size(); ++i) {
     const auto& v = vars_[i];
-    HF_INPUT_CHECK(x[i] >= v.lower && x[i] <= v.upper, "optimizer.variables[" + std::to_string(i) + "]",
+    HF_INPUT_CHECK(x[i] >= v.lower && x[i] <= v.upper, "optimize.variables[" + std::to_string(i) + "]",
                    "design variable '" << v.name << "' = " << x[i] << " is outside [" << v.lower << ", "
                                        << v.upper << "]");
-    RadialDistribution& d = Distribution(p, v.quantity);
-    std::vector<double> vals = d.values();
-    for (int k = 0; k < static_cast<int>(vals.size()); ++k) {
-      if (v.index != -1 && v.index != k) continue;
-      vals[k] = v.mode == DesignVariable::Mode::kOffset ? vals[k] + x[i] : vals[k] * x[i];
-    }
-    d.set_values(std::move(vals));
+    ApplyBladeVariable(v, x[i], &p);
   }
   p.Validate();
   return p;
+}
+
+void ApplyBladeVariable(const BladeVariable& v, double x, PropellerParams* p) {
+  RadialDistribution& d = Distribution(*p, v.quantity);
+  std::vector<double> vals = d.values();
+  const std::vector<double>& r = d.abscissae();
+  for (int k = 0; k < static_cast<int>(vals.size()); ++k) {
+    if (v.index != -1 && v.index != k) continue;
+    switch (v.mode) {
+      case BladeVariable::Mode::kOffset: vals[k] += x; break;
+      case BladeVariable::Mode::kScale: vals[k] *= x; break;
+      case BladeVariable::Mode::kLinear: vals[k] += x * (r[k] - r.front()) / (r.back() - r.front()); break;
+    }
+  }
+  d.set_values(std::move(vals));
 }
 
 }  // namespace hf

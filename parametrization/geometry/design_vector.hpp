@@ -4,7 +4,7 @@
 ///
 /// A variable acts on one control value (index >= 0) or on all of them (index = -1) of one
 /// distribution: offset mode v_k <- v_k + x, scale mode v_k <- v_k * x. The initial design is
-/// x = 0 (offset) or x = 1 (scale), so x = initial always reproduces the baseline blade.
+/// x = 0 (offset, linear) or x = 1 (scale), so x = initial always reproduces the baseline blade.
 #pragma once
 
 #include <string>
@@ -18,22 +18,24 @@ enum class BladeQuantity { kChord, kPitch, kSkew, kRake, kCamber, kThickness };
 BladeQuantity ParseBladeQuantity(const std::string& name, const std::string& key);
 std::string ToString(BladeQuantity q);
 
-struct DesignVariable {
+struct BladeVariable {
   std::string name;                 ///< appears in results (x_final, history.csv)
   BladeQuantity quantity = BladeQuantity::kPitch;
   int index = -1;                   ///< control value index, -1 = all
-  enum class Mode { kOffset, kScale } mode = Mode::kOffset;
+  /// kOffset: v_k += x; kScale: v_k *= x; kLinear: v_k += x (r_k - r_0) / (r_last - r_0), an offset
+  /// growing linearly from 0 at the root station to x at the last one (linear skew, rake, twist).
+  enum class Mode { kOffset, kScale, kLinear } mode = Mode::kOffset;
   double lower = -1.0, upper = 1.0; ///< bounds on x
-  double initial() const { return mode == Mode::kOffset ? 0.0 : 1.0; }
+  double initial() const { return mode == Mode::kScale ? 1.0 : 0.0; }
 };
 
 class DesignVector {
  public:
   DesignVector() = default;
-  DesignVector(PropellerParams baseline, std::vector<DesignVariable> variables);  // validates
+  DesignVector(PropellerParams baseline, std::vector<BladeVariable> variables);  // validates
 
   int size() const { return static_cast<int>(vars_.size()); }
-  const std::vector<DesignVariable>& variables() const { return vars_; }
+  const std::vector<BladeVariable>& variables() const { return vars_; }
   std::vector<double> Initial() const;
   std::vector<double> Lower() const;
   std::vector<double> Upper() const;
@@ -44,8 +46,12 @@ class DesignVector {
 
  private:
   PropellerParams base_;
-  std::vector<DesignVariable> vars_;
+  std::vector<BladeVariable> vars_;
 };
+
+/// Applies one variable's value x to `p` (offset or scale of its control values; no bounds check,
+/// no validation).
+void ApplyBladeVariable(const BladeVariable& v, double x, PropellerParams* p);
 
 /// The distribution of `q` in `p` (mutable / const).
 RadialDistribution& Distribution(PropellerParams& p, BladeQuantity q);

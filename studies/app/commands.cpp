@@ -2,6 +2,7 @@
 
 #include "studies/app/bem_analyses.hpp"
 #include "studies/app/coupling_analyses.hpp"
+#include "studies/app/optimize_analysis.hpp"
 #include "studies/app/unsteady_analysis.hpp"
 #include "studies/app/fem_analyses.hpp"
 
@@ -9,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <fstream>
 #include <iomanip>
 #include <sstream>
 
@@ -241,13 +243,14 @@ const std::map<std::string, AnalysisFunction>& Analyses() {
     t["open_water"] = OpenWaterAnalysis;
     t["hydroelastic"] = HydroelasticAnalysis;
     t["unsteady"] = UnsteadyAnalysis;
+    t["optimize"] = OptimizeAnalysis;
     return t;
   }();
   return table;
 }
 
 int RunCommand(const std::filesystem::path& case_file, const std::optional<std::filesystem::path>& out_dir,
-               std::ostream& out, std::ostream& err) {
+               std::ostream& out, std::ostream& err, bool resume) {
   const auto start = std::chrono::steady_clock::now();
   try {
     std::optional<Prepared> prep;
@@ -262,6 +265,25 @@ int RunCommand(const std::filesystem::path& case_file, const std::optional<std::
     const CaseMeshes& meshes = prep->meshes;
     const std::filesystem::path dir = out_dir ? *out_dir : std::filesystem::path("results") / config.name;
 
+    if (resume) {
+      if (config.analysis != "optimize") {
+        err << "hydroflex: error: --resume continues an optimisation; case.analysis is '" << config.analysis << "'\n";
+        return kExitInputError;
+      }
+      const std::filesystem::path previous = dir / "config.resolved.yaml";
+      std::ifstream in(previous);
+      if (!in) {
+        err << "hydroflex: error: --resume: " << previous.string() << " does not exist: no run to resume in " << dir.string() << "\n";
+        return kExitInputError;
+      }
+      std::stringstream text;
+      text << in.rdbuf();
+      if (text.str() != ResolvedYaml(config)) {
+        err << "hydroflex: error: --resume: the case differs from the run recorded in " << dir.string()
+            << " (compare its config.resolved.yaml); start a new run without --resume\n";
+        return kExitInputError;
+      }
+    }
     // From here on the case is valid: create the folder and write.
     std::filesystem::create_directories(dir);
     WriteFileAtomically(dir / "config.resolved.yaml", ResolvedYaml(config));
@@ -281,7 +303,7 @@ int RunCommand(const std::filesystem::path& case_file, const std::optional<std::
       WriteSolidMeshVtu(dir / "solid.vtu", meshes.solid);
     }
     PrintMeshSummary(config, meshes, out);
-    AnalysisContext ctx{config, meshes, dir, summary, out};
+    AnalysisContext ctx{config, meshes, dir, summary, out, resume};
     const Status status = Analyses().at(config.analysis)(ctx);
     summary["status"] = std::string(StatusName(status.code));
     summary["message"] = status.message;
@@ -298,7 +320,8 @@ int RunCommand(const std::filesystem::path& case_file, const std::optional<std::
     out << ")\n";
     if (!status.ok()) {
       err << "hydroflex: " << StatusName(status.code) << ": " << status.message << "\n";
-      return kExitNumericalFailure;
+      if (status.code == StatusCode::kInterrupted) return kExitInterrupted;
+      return status.code == StatusCode::kInvalidInput ? kExitInputError : kExitNumericalFailure;
     }
     return kExitOk;
   } catch (const std::exception& e) {

@@ -30,7 +30,7 @@
 namespace hf {
 
 /// Process exit codes of hydroflex.
-enum ExitCode : int { kExitOk = 0, kExitOther = 1, kExitInputError = 2, kExitNumericalFailure = 3 };
+enum ExitCode : int { kExitOk = 0, kExitOther = 1, kExitInputError = 2, kExitNumericalFailure = 3, kExitInterrupted = 130 };
 
 /// The blade and its two meshes, with the checks every analysis reports.
 struct CaseMeshes {
@@ -58,6 +58,7 @@ struct AnalysisContext {
   std::filesystem::path out_dir;    ///< the run's output folder (exists when Run is called)
   nlohmann::ordered_json& summary;  ///< summary.json; the analysis adds its keys
   std::ostream& out;                ///< human-readable report (stdout)
+  bool resume = false;              ///< --resume: continue the run recorded in out_dir (optimize)
 };
 
 /// An analysis: computes, adds to the summary, writes its own files (through
@@ -67,9 +68,11 @@ using AnalysisFunction = std::function<Status(AnalysisContext&)>;
 /// Dispatch table: every value of case.analysis; an empty function means "not implemented yet".
 const std::map<std::string, AnalysisFunction>& Analyses();
 
-/// hydroflex run CASE [--out DIR]. DIR defaults to results/<case name>/.
+/// hydroflex run CASE [--out DIR] [--resume]. DIR defaults to results/<case name>/. With resume the
+/// folder must hold a run of the same case (analysis optimize continues from its evaluations.jsonl).
+/// Exit codes as above; a run stopped by Ctrl-C (status interrupted) exits with 130.
 int RunCommand(const std::filesystem::path& case_file, const std::optional<std::filesystem::path>& out_dir,
-               std::ostream& out, std::ostream& err);
+               std::ostream& out, std::ostream& err, bool resume = false);
 /// hydroflex check CASE: validates and meshes, writes nothing.
 int CheckCommand(const std::filesystem::path& case_file, std::ostream& out, std::ostream& err);
 /// hydroflex schema [--markdown].

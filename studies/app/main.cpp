@@ -3,6 +3,7 @@
 ///
 /// Sample runs:
 ///   hydroflex run studies/cases/dtmb4119.yaml --out /tmp/dtmb4119
+///   hydroflex run studies/frequency_avoidance.yaml --out results/frequency_avoidance [--resume]
 ///   hydroflex check studies/cases/elliptic_hydrofoil.yaml
 ///   hydroflex schema --markdown > docs/config.md
 ///   hydroflex --version
@@ -21,10 +22,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   std::string run_case, run_out, check_case;
-  bool markdown = false;
+  bool markdown = false, resume = false;
   CLI::App* run = app.add_subcommand("run", "run the analysis a case file asks for");
   run->add_option("case", run_case, "case file (YAML)")->required();
   run->add_option("--out,-o", run_out, "output folder (default: results/<case name>/)");
+  run->add_flag("--resume", resume, "continue the optimisation recorded in the output folder (evaluations.jsonl)");
   CLI::App* check = app.add_subcommand("check", "validate a case and build its meshes; writes nothing");
   check->add_option("case", check_case, "case file (YAML)")->required();
   CLI::App* schema = app.add_subcommand("schema", "print every key of a case file: type, default, units, range");
@@ -39,7 +41,7 @@ int main(int argc, char** argv) {
   if (*run) {
     std::optional<std::filesystem::path> out;
     if (!run_out.empty()) out = run_out;
-    return hf::RunCommand(run_case, out, std::cout, std::cerr);
+    return hf::RunCommand(run_case, out, std::cout, std::cerr, resume);
   }
   if (*check) return hf::CheckCommand(check_case, std::cout, std::cerr);
   if (*schema) return hf::SchemaCommand(markdown, std::cout);

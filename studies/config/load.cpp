@@ -372,6 +372,22 @@ class Loader {
     } else {
       cfg.flow.wake = std::make_shared<const WakeField>(WakeField::Uniform());
     }
+    if (cfg.analysis == "optimize") {
+      if (cfg.geometry_kind != GeometryKind::kPropeller)
+        throw FailKey("case.analysis", "analysis 'optimize' needs geometry.kind: propeller");
+      if (!cfg.mesh.wake.enabled)
+        throw FailKey("mesh.wake.enabled", "analysis 'optimize' needs the trailing wake (mesh.wake.enabled: true)");
+      if (!(cfg.flow.rpm > 0)) throw FailKey("flow.rpm", "analysis 'optimize' needs the shaft speed flow.rpm > 0");
+    }
+    cfg.optimize = BuildOptimize(cfg);
+    if (cfg.analysis == "optimize" && cfg.optimize.force_enabled) {
+      const double per_blade = 360.0 / (cfg.propeller->blades * cfg.unsteady.step_deg);
+      if (std::abs(per_blade - std::round(per_blade)) > 1e-9 * per_blade)
+        throw FailKey("unsteady.step_deg", "the step must divide the blade spacing 360/Z (force harmonic of the unsteady BEM)");
+      if (std::abs(cfg.mesh.wake.panel_angle_deg - cfg.unsteady.step_deg) > 1e-9 * cfg.unsteady.step_deg)
+        throw FailKey("mesh.wake.panel_angle_deg", "the unsteady wake needs one panel per step: set mesh.wake.panel_angle_deg to " +
+                                                       FormatNumber(cfg.unsteady.step_deg));
+    }
     cfg.output.cp_radii = DoubleList("output.cp_radii");
     if (Has("output.reference_csv")) {
       const std::filesystem::path rel = Str("output.reference_csv");
@@ -476,9 +492,13 @@ class Loader {
   }
 
   void CheckValue(const KeySpec& spec, const YAML::Node& value, const std::string& path) const {
+    if (spec.type == KeyType::kVariableList) {
+      CheckVariables(value, path);
+      return;
+    }
     if (spec.type == KeyType::kDoubleList) {
       if (!value.IsSequence()) throw Fail(value, path, "expected a list of numbers, got " + Describe(value));
-      if (value.size() == 0) throw Fail(value, path, "the list is empty");
+      if (value.size() == 0 && !StartsWith(path, "optimize.frequencies.")) throw Fail(value, path, "the list is empty");
       for (std::size_t i = 0; i < value.size(); ++i) {
         if (path == "flow.advance_ratios" && value[i].IsScalar()) {
           // J = V_A/(n D) <= 0 has no open-water meaning: say so rather than quote the interval.
@@ -525,8 +545,139 @@ class Loader {
         if (s.empty()) throw Fail(value, path, "expected a non-empty string");
         break;
       case KeyType::kDoubleList:
+      case KeyType::kVariableList:
         break;
     }
+  }
+
+  /// optimize.variables: a list of {name, quantity, index, mode, lower, upper}.
+  void CheckVariables(const YAML::Node& list, const std::string& path) const {
+    if (!list.IsSequence() || list.size() == 0)
+      throw Fail(list, path, "expected a list of design variables ({name, quantity, index, mode, lower, upper}), got " + Describe(list));
+    const std::vector<std::string> keys = {"name", "quantity", "index", "mode", "lower", "upper"};
+    const std::vector<std::string> quantities = {"chord", "pitch", "skew", "rake", "camber", "thickness", "youngs_modulus"};
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const YAML::Node item = list[i];
+      const std::string at = path + "[" + std::to_string(i) + "]";
+      if (!item.IsMap()) throw Fail(item, at, "expected a mapping {name, quantity, index, mode, lower, upper}, got " + Describe(item));
+      for (auto it = item.begin(); it != item.end(); ++it) {
+        const YAML::Node k = it->first;
+        const std::string name = k.IsScalar() ? k.Scalar() : "";
+        if (std::find(keys.begin(), keys.end(), name) == keys.end()) {
+          std::string msg = "unknown key '" + name + "' of a design variable (allowed: " + Join(keys, ", ") + ")";
+          const std::string guess = ClosestName(name, keys);
+          if (!guess.empty()) msg += "; did you mean '" + guess + "'?";
+          throw Fail(k, at + "." + name, msg);
+        }
+        const YAML::Node v = it->second;
+        const std::string key = at + "." + name;
+        if (!v.IsScalar()) throw Fail(v, key, "expected a single value, got " + Describe(v));
+        const std::string text = v.Scalar();
+        if (name == "quantity" && std::find(quantities.begin(), quantities.end(), text) == quantities.end()) {
+          std::string msg = "unknown quantity '" + text + "'; allowed: " + Join(quantities, ", ");
+          const std::string guess = ClosestName(text, quantities);
+          if (!guess.empty()) msg += "; did you mean '" + guess + "'?";
+          throw Fail(v, key, msg);
+        }
+        if (name == "mode" && text != "offset" && text != "scale" && text != "linear")
+          throw Fail(v, key, "mode '" + text + "' is not one of: offset, scale, linear");
+        if (name == "index") {
+          const auto n = ParseIntText(text);
+          if (!n || *n < -1) throw Fail(v, key, "expected a station index >= 0, or -1 for all stations, got '" + text + "'");
+        }
+        if (name == "lower" || name == "upper") {
+          const auto d = ParseDoubleText(text);
+          if (!d || !std::isfinite(*d)) throw Fail(v, key, "expected a finite number, got '" + text + "'");
+        }
+      }
+      for (const char* req : {"name", "quantity", "lower", "upper"})
+        if (!item[req]) throw Fail(item, at + "." + req, std::string("required key '") + req + "' of a design variable is missing");
+      const double lo = *ParseDoubleText(item["lower"].Scalar()), hi = *ParseDoubleText(item["upper"].Scalar());
+      if (lo > hi) {
+        std::ostringstream os;
+        os << "lower bound " << item["lower"].Scalar() << " of '" << item["name"].Scalar() << "' is above its upper bound "
+           << item["upper"].Scalar();
+        throw Fail(item["lower"], at + ".lower", os.str());
+      }
+      for (std::size_t j = 0; j < i; ++j)
+        if (list[j]["name"] && list[j]["name"].Scalar() == item["name"].Scalar())
+          throw Fail(item["name"], at + ".name", "design variable name '" + item["name"].Scalar() + "' is used twice (first in entry " +
+                                                     std::to_string(j) + ")");
+    }
+  }
+
+  /// The optimize.* keys (analysis: optimize), after the schema checks.
+  OptimizeConfig BuildOptimize(const RunConfig& cfg) const {
+    OptimizeConfig o;
+    o.driver = Str("optimize.driver");
+    o.compare_driver = Has("optimize.compare_driver") ? Str("optimize.compare_driver") : "";
+    o.objective = Str("optimize.objective");
+    o.stress = Str("optimize.stress");
+    o.ks_rho = Double("optimize.ks_rho");
+    o.max_evaluations = Int("optimize.max_evaluations");
+    o.ftol_rel = Double("optimize.ftol_rel");
+    o.xtol_rel = Double("optimize.xtol_rel");
+    o.ipopt_tol = Double("optimize.ipopt_tol");
+    o.constraint_tolerance = Double("optimize.constraint_tolerance");
+    o.gradient_scheme = Str("optimize.gradient.scheme");
+    o.gradient_step = Double("optimize.gradient.step");
+    o.analytic_frequencies = Bool("optimize.gradient.analytic_frequencies");
+    o.threads = Int("optimize.gradient.threads");
+    o.kt_mode = Str("optimize.kt.mode");
+    o.kt_tolerance = Double("optimize.kt.tolerance");
+    o.kt_target = Double("optimize.kt.target");
+    o.ks_max_ratio = Double("optimize.ks_stress.max_ratio");
+    o.mass_max_ratio = Double("optimize.mass.max_ratio");
+    o.force_enabled = Bool("optimize.force_harmonic.enabled");
+    o.force_order = Int("optimize.force_harmonic.order");
+    o.force_component = Str("optimize.force_harmonic.component");
+    o.force_bearing = Bool("optimize.force_harmonic.bearing");
+    o.force_max_ratio = Double("optimize.force_harmonic.max_ratio");
+    o.frequencies = Bool("optimize.frequencies.enabled");
+    o.margin = Double("optimize.frequencies.margin");
+    o.rpm_min = Double("optimize.frequencies.rpm_min");
+    o.rpm_max = Double("optimize.frequencies.rpm_max");
+    auto ints = [&](const std::string& key) {
+      std::vector<int> out;
+      const std::vector<double> v = DoubleList(key);
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        if (v[i] != std::round(v[i])) {
+          if (Has(key)) throw FailValue(key, static_cast<int>(i), "expected a whole number, got " + FormatNumber(v[i]));
+        }
+        out.push_back(static_cast<int>(std::lround(v[i])));
+      }
+      return out;
+    };
+    o.modes = ints("optimize.frequencies.modes");
+    o.shaft_orders = ints("optimize.frequencies.shaft_orders");
+    o.blade_orders = ints("optimize.frequencies.blade_orders");
+    const double rpm = cfg.flow.rpm;
+    const double lo = o.rpm_min > 0 ? o.rpm_min : rpm, hi = o.rpm_max > 0 ? o.rpm_max : rpm;
+    if (o.frequencies && !(lo <= rpm && rpm <= hi)) {
+      std::ostringstream os;
+      os << "the operating range [" << lo << ", " << hi << "] rev/min must contain flow.rpm = " << rpm;
+      throw FailKey(Has("optimize.frequencies.rpm_min") ? "optimize.frequencies.rpm_min" : "optimize.frequencies.rpm_max", os.str());
+    }
+    if (Has("optimize.variables")) {
+      for (const auto& item : values_.at("optimize.variables")) {
+        OptimizeVariableConfig v;
+        v.name = item["name"].Scalar();
+        v.quantity = item["quantity"].Scalar();
+        v.index = item["index"] ? static_cast<int>(*ParseIntText(item["index"].Scalar())) : -1;
+        v.mode = item["mode"] ? item["mode"].Scalar() : (v.quantity == "youngs_modulus" ? "scale" : "offset");
+        v.lower = *ParseDoubleText(item["lower"].Scalar());
+        v.upper = *ParseDoubleText(item["upper"].Scalar());
+        o.variables.push_back(v);
+      }
+    }
+    const bool needs_force = o.objective == "force_harmonic" || o.force_max_ratio > 0;
+    if (cfg.analysis == "optimize") {
+      if (o.variables.empty()) throw Missing("optimize.variables");
+      if (needs_force && !o.force_enabled)
+        throw FailKey("optimize.force_harmonic.enabled",
+                      "the force-harmonic functional needs optimize.force_harmonic.enabled: true (and flow.wake_file)");
+    }
+    return o;
   }
 
   void CheckNumber(const KeySpec& spec, const YAML::Node& value, const std::string& path, bool integer) const {
@@ -863,8 +1014,23 @@ class Loader {
       if (StartsWith(k.path, "mesh.wake.table_") && !Has(k.path)) continue;  // optional, no default
       if (k.path == "output.reference_csv" && cfg.output.reference_csv.empty()) continue;  // optional
       if (k.path == "flow.wake_file" && cfg.flow.wake_file.empty()) continue;  // optional: uniform inflow
+      if (k.path == "optimize.compare_driver" && cfg.optimize.compare_driver.empty()) continue;  // optional
+      if (k.path == "optimize.variables" && cfg.optimize.variables.empty()) continue;
       YAML::Node value;
-      if (k.path == "flow.wake_file") {
+      if (k.path == "optimize.variables") {
+        value = YAML::Node(YAML::NodeType::Sequence);
+        for (const OptimizeVariableConfig& v : cfg.optimize.variables) {
+          YAML::Node item(YAML::NodeType::Map);
+          item["name"] = v.name;
+          item["quantity"] = v.quantity;
+          item["index"] = std::to_string(v.index);
+          item["mode"] = v.mode;
+          item["lower"] = FormatNumber(v.lower);
+          item["upper"] = FormatNumber(v.upper);
+          item.SetStyle(YAML::EmitterStyle::Flow);
+          value.push_back(item);
+        }
+      } else if (k.path == "flow.wake_file") {
         value = cfg.flow.wake_file.string();  // absolute, as reference_csv
       } else if (k.path == "output.reference_csv") {
         value = cfg.output.reference_csv.string();  // absolute: the resolved file runs from anywhere
@@ -878,6 +1044,11 @@ class Loader {
         if (StartsWith(k.path, "mesh.wake.")) {  // optional wake pitch table
           if (Has(k.path))
             for (const auto& item : values_.at(k.path)) value.push_back(item.as<std::string>());
+        } else if (StartsWith(k.path, "optimize.")) {
+          const std::vector<int>& v = k.path == "optimize.frequencies.modes"          ? cfg.optimize.modes
+                                      : k.path == "optimize.frequencies.shaft_orders" ? cfg.optimize.shaft_orders
+                                                                                      : cfg.optimize.blade_orders;
+          for (int i : v) value.push_back(std::to_string(i));
         } else {
           for (const std::string& s : tables_.text.at(LastComponent(k.path))) value.push_back(s);
         }

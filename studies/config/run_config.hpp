@@ -127,6 +127,45 @@ struct OutputConfig {
   std::filesystem::path reference_csv;
 };
 
+/// One design variable of an optimisation (keys optimize.variables[i].*).
+struct OptimizeVariableConfig {
+  std::string name;
+  std::string quantity = "thickness";  ///< chord, pitch, skew, rake, camber, thickness, youngs_modulus
+  int index = -1;                      ///< control value (station) index, -1 = all stations
+  std::string mode = "scale";          ///< offset (start 0), scale (start 1) or linear (start 0); youngs_modulus: scale
+  double lower = 0.9, upper = 1.1;
+};
+
+/// Design optimisation (keys optimize.*; optimizer/propeller_problem.hpp).
+struct OptimizeConfig {
+  std::string driver = "nlopt:LD_SLSQP";
+  std::string compare_driver;          ///< second driver from the same start ("" = none)
+  std::string objective = "mass";      ///< mass, ks_stress, kt, force_harmonic
+  std::string stress = "von_mises";    ///< von_mises or max_principal
+  double ks_rho = 50.0;
+  int max_evaluations = 80;
+  double ftol_rel = 1e-6, xtol_rel = 1e-6, constraint_tolerance = 1e-6;
+  double ipopt_tol = 1e-4;
+  std::string gradient_scheme = "central";  ///< central or forward
+  double gradient_step = 1e-3;
+  bool analytic_frequencies = true;
+  int threads = 0;
+  std::string kt_mode = "band";        ///< off, band, minimum, equal
+  double kt_tolerance = 0.01, kt_target = 0.0;
+  double ks_max_ratio = 0.0, mass_max_ratio = 0.0;
+  bool force_enabled = false;
+  int force_order = 3;
+  std::string force_component = "K_Fx";
+  bool force_bearing = true;
+  double force_max_ratio = 0.0;
+  bool frequencies = false;
+  std::vector<int> modes = {1};
+  double margin = 0.10;
+  std::vector<int> shaft_orders = {1, 2}, blade_orders = {1, 2, 3, 4};
+  double rpm_min = 0.0, rpm_max = 0.0;  ///< 0 = the design rpm
+  std::vector<OptimizeVariableConfig> variables;
+};
+
 /// A validated case.
 struct RunConfig {
   std::string name;                   ///< case.name (default: the file stem)
@@ -144,6 +183,7 @@ struct RunConfig {
   BemConfig bem;
   CouplingConfig coupling;
   UnsteadyConfig unsteady;
+  OptimizeConfig optimize;
   OutputConfig output;
   /// Every key of the schema that applies to this case, with its default filled in (written as
   /// config.resolved.yaml; loading it again gives the same RunConfig).

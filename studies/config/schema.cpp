@@ -62,6 +62,7 @@ std::vector<KeySpec> BuildSchema() {
   const BemConfig bem;
   const CouplingConfig coupling;
   const UnsteadyConfig unsteady;
+  const OptimizeConfig opt;
   using T = KeyType;
   const std::string p = "geometry.propeller.";
   const std::string f = "geometry.foil.";
@@ -261,6 +262,73 @@ std::vector<KeySpec> BuildSchema() {
           .Units("-").Min(Incl(1)).Max(Incl(60)),
       K("unsteady.vtu_every", T::kInt, "write panels_NNN.vtu (C_p, phi) every n steps of the last revolution; 0 = none")
           .Def(std::to_string(unsteady.vtu_every)).Units("-").Min(Incl(0)).Max(Incl(1000)),
+      // --- optimisation (analysis: optimize) ----------------------------------------------------
+      K("optimize.driver", T::kEnum, "optimisation algorithm (NLopt or Ipopt)").Def(opt.driver)
+          .Allowed({"nlopt:LD_SLSQP", "nlopt:LD_MMA", "nlopt:LD_CCSAQ", "nlopt:LN_COBYLA", "nlopt:LN_BOBYQA", "ipopt"}),
+      K("optimize.compare_driver", T::kEnum, "second driver run from the same start; the two results are compared")
+          .Note("none").Allowed({"nlopt:LD_SLSQP", "nlopt:LD_MMA", "nlopt:LD_CCSAQ", "nlopt:LN_COBYLA", "nlopt:LN_BOBYQA", "ipopt"}),
+      K("optimize.objective", T::kEnum, "functional minimised, normalised by its start value").Def(opt.objective)
+          .Allowed({"mass", "ks_stress", "kt", "force_harmonic"}),
+      K("optimize.stress", T::kEnum, "stress of the KS aggregate over the solid nodes (extrapolated from the Barlow points)").Def(opt.stress)
+          .Allowed({"von_mises", "max_principal"}),
+      K("optimize.ks_rho", T::kDouble, "KS aggregation parameter rho (g = sigma / max sigma of the start)").Def(Num(opt.ks_rho))
+          .Units("-").Min(Incl(1)).Max(Incl(1000)),
+      K("optimize.max_evaluations", T::kInt, "design evaluations of one driver run (gradient points not counted)")
+          .Def(std::to_string(opt.max_evaluations)).Units("-").Min(Incl(1)).Max(Incl(100000)),
+      K("optimize.ftol_rel", T::kDouble, "NLopt: stop when a step changes f by less than ftol_rel |f|")
+          .Def(Num(opt.ftol_rel)).Units("-").Min(Excl(0)).Max(Incl(0.1)),
+      K("optimize.ipopt_tol", T::kDouble,
+        "Ipopt's tol on its scaled NLP error (finite-difference gradients keep the dual infeasibility near 1e-4)")
+          .Def(Num(opt.ipopt_tol)).Units("-").Min(Excl(0)).Max(Incl(0.1)),
+      K("optimize.xtol_rel", T::kDouble, "NLopt: stop when every scaled variable moves less than this").Def(Num(opt.xtol_rel))
+          .Units("-").Min(Incl(0)).Max(Incl(0.1)),
+      K("optimize.constraint_tolerance", T::kDouble, "feasibility tolerance of the final check; every inequality is also tightened by it (an accepted design meets each limit)")
+          .Def(Num(opt.constraint_tolerance)).Units("-").Min(Excl(0)).Max(Incl(0.1)),
+      K("optimize.gradient.scheme", T::kEnum, "finite differences of every functional").Def(opt.gradient_scheme)
+          .Allowed({"central", "forward"}),
+      K("optimize.gradient.step", T::kDouble, "finite-difference step as a fraction of each variable's bound range")
+          .Def(Num(opt.gradient_step)).Units("-").Min(Excl(0)).Max(Incl(0.1)),
+      K("optimize.gradient.analytic_frequencies", T::kBool,
+        "wet-frequency gradients by d lambda = psi^T (dK - lambda dM) psi (no eigen-solve at the perturbed points)")
+          .Def(Bool(opt.analytic_frequencies)),
+      K("optimize.gradient.threads", T::kInt, "design points evaluated at once (OpenMP); 0 = OMP_NUM_THREADS or all cores")
+          .Def(std::to_string(opt.threads)).Units("-").Min(Incl(0)).Max(Incl(256)),
+      K("optimize.kt.mode", T::kEnum, "thrust constraint: band |K_T/K_T* - 1| <= tolerance, minimum K_T >= K_T*, equal, off")
+          .Def(opt.kt_mode).Allowed({"off", "band", "minimum", "equal"}),
+      K("optimize.kt.tolerance", T::kDouble, "relative half-width of the K_T band").Def(Num(opt.kt_tolerance)).Units("-")
+          .Min(Excl(0)).Max(Incl(0.5)),
+      K("optimize.kt.target", T::kDouble, "K_T*; 0 = the start's K_T").Def(Num(opt.kt_target)).Units("-").Min(Incl(0)).Max(Incl(2)),
+      K("optimize.ks_stress.max_ratio", T::kDouble, "KS stress at most this times the start's; 0 = no constraint")
+          .Def(Num(opt.ks_max_ratio)).Units("-").Min(Incl(0)).Max(Incl(100)),
+      K("optimize.mass.max_ratio", T::kDouble, "blade mass at most this times the start's; 0 = no constraint")
+          .Def(Num(opt.mass_max_ratio)).Units("-").Min(Incl(0)).Max(Incl(100)),
+      K("optimize.force_harmonic.enabled", T::kBool, "compute a harmonic of the unsteady forces in flow.wake_file (unsteady.*)")
+          .Def(Bool(opt.force_enabled)),
+      K("optimize.force_harmonic.order", T::kInt, "shaft order k of the harmonic (Z = blade rate)").Def(std::to_string(opt.force_order))
+          .Units("-").Min(Incl(1)).Max(Incl(60)),
+      K("optimize.force_harmonic.component", T::kEnum, "force or moment coefficient, ship frame (K_Fx = -K_T)")
+          .Def(opt.force_component).Allowed({"K_Fx", "K_Fy", "K_Fz", "K_Mx", "K_My", "K_Mz"}),
+      K("optimize.force_harmonic.bearing", T::kBool, "all blades (bearing force) or the key blade").Def(Bool(opt.force_bearing)),
+      K("optimize.force_harmonic.max_ratio", T::kDouble, "harmonic at most this times the start's; 0 = no constraint")
+          .Def(Num(opt.force_max_ratio)).Units("-").Min(Incl(0)).Max(Incl(100)),
+      K("optimize.frequencies.enabled", T::kBool, "frequency windows between excitation orders for the tracked wet modes")
+          .Def(Bool(opt.frequencies)),
+      K("optimize.frequencies.modes", T::kDoubleList, "tracked wet modes (1-based numbers at the start; followed by MAC)")
+          .Def("[1]").Units("-").Min(Incl(1)).Max(Incl(50)),
+      K("optimize.frequencies.margin", T::kDouble, "separation |f - f_e| / f_e kept from every excitation").Def(Num(opt.margin))
+          .Units("-").Min(Incl(0)).Max(Excl(0.5)),
+      K("optimize.frequencies.shaft_orders", T::kDoubleList, "shaft orders k (k n: what one blade sees in the wake)")
+          .Def("[1, 2]").Units("-").Min(Incl(1)).Max(Incl(200)),
+      K("optimize.frequencies.blade_orders", T::kDoubleList, "blade-rate orders k (k Z n: bearing forces, hull pressure)")
+          .Def("[1, 2, 3, 4]").Units("-").Min(Incl(1)).Max(Incl(50)),
+      K("optimize.frequencies.rpm_min", T::kDouble, "lowest shaft speed of the operating range; 0 = flow.rpm").Def("0")
+          .Units("rev/min").Min(Incl(0)),
+      K("optimize.frequencies.rpm_max", T::kDouble, "highest shaft speed of the operating range; 0 = flow.rpm").Def("0")
+          .Units("rev/min").Min(Incl(0)),
+      K("optimize.variables", T::kVariableList,
+        "design variables: {name, quantity: chord|pitch|skew|rake|camber|thickness|youngs_modulus, index (station, -1 = all),"
+        " mode: offset|scale|linear (offset growing from 0 at the root to x at the tip), lower, upper}")
+          .Note("required for optimize"),
       K("output.vtu", T::kBool, "write panels.vtu and solid.vtu").Def(Bool(output.vtu)),
       K("output.cp_radii", T::kDoubleList, "r/R of the chordwise Cp table cp_chordwise.csv (open_water; nearest strip)")
           .Def(NumList(output.cp_radii)).Units("-").Min(Incl(0)).Max(Incl(1)),
@@ -312,6 +380,7 @@ std::string ToString(KeyType t) {
     case KeyType::kString: return "string";
     case KeyType::kEnum: return "enum";
     case KeyType::kDoubleList: return "list of doubles";
+    case KeyType::kVariableList: return "list of design variables";
   }
   return "?";
 }

@@ -19,10 +19,10 @@
 namespace hf {
 
 /// Value type of a schema key.
-enum class KeyType { kInt, kDouble, kBool, kString, kEnum, kDoubleList };
+enum class KeyType { kInt, kDouble, kBool, kString, kEnum, kDoubleList, kVariableList };
 
 /// Name of a key type as printed by `hydroflex schema` ("int", "double", "bool", "string", "enum",
-/// "list of doubles").
+/// "list of doubles", "list of design variables").
 std::string ToString(KeyType t);
 
 /// One bound of an allowed interval.

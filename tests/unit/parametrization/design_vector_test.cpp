@@ -13,8 +13,8 @@ TEST(DesignVector, InitialReproducesBaselineAndVariablesActWhereNamed) {
   // x = initial gives the baseline exactly; an offset on control point k of the pitch changes P/D
   // at station k by x and nowhere else among the stations; a scale on all chords multiplies c/D.
   const PropellerParams base = test::Dtmb4119();
-  DesignVariable dp{"pitch_3", BladeQuantity::kPitch, 3, DesignVariable::Mode::kOffset, -0.2, 0.2};
-  DesignVariable dc{"chord_scale", BladeQuantity::kChord, -1, DesignVariable::Mode::kScale, 0.8, 1.2};
+  BladeVariable dp{"pitch_3", BladeQuantity::kPitch, 3, BladeVariable::Mode::kOffset, -0.2, 0.2};
+  BladeVariable dc{"chord_scale", BladeQuantity::kChord, -1, BladeVariable::Mode::kScale, 0.8, 1.2};
   const DesignVector dv(base, {dp, dc});
   ASSERT_EQ(dv.size(), 2);
   EXPECT_EQ(dv.Initial(), (std::vector<double>{0.0, 1.0}));
@@ -36,7 +36,7 @@ TEST(DesignVector, BadDesignsAreInputErrors) {
   // Outside the bounds, and a design whose blade is invalid (negative chord), are InputErrors
   // naming the variable or the quantity; duplicate names are refused.
   const PropellerParams base = test::Dtmb4119();
-  DesignVariable dc{"chord_4", BladeQuantity::kChord, 4, DesignVariable::Mode::kOffset, -1.0, 1.0};
+  BladeVariable dc{"chord_4", BladeQuantity::kChord, 4, BladeVariable::Mode::kOffset, -1.0, 1.0};
   const DesignVector dv(base, {dc});
   EXPECT_THROW(dv.Apply({1.5}), InputError);
   try {
@@ -46,7 +46,7 @@ TEST(DesignVector, BadDesignsAreInputErrors) {
     EXPECT_NE(e.key().find("chord_over_D"), std::string::npos) << e.key();
   }
   EXPECT_THROW(DesignVector(base, {dc, dc}), InputError);
-  DesignVariable bad{"x", BladeQuantity::kPitch, 12, DesignVariable::Mode::kOffset, -1, 1};
+  BladeVariable bad{"x", BladeQuantity::kPitch, 12, BladeVariable::Mode::kOffset, -1, 1};
   EXPECT_THROW(DesignVector(base, {bad}), InputError);
 }
 
@@ -55,7 +55,7 @@ TEST(DesignVector, BSplineControlPoints) {
   // Greville abscissa and leaves the ends (clamped) unchanged unless an end point is moved.
   PropellerParams base = test::Dtmb4119();
   base.pitch = RadialDistribution(DistributionKind::kBSpline, {0.2, 1.0}, {1.1, 1.1, 1.09, 1.08, 1.075});
-  DesignVariable d{"p2", BladeQuantity::kPitch, 2, DesignVariable::Mode::kOffset, -0.1, 0.1};
+  BladeVariable d{"p2", BladeQuantity::kPitch, 2, BladeVariable::Mode::kOffset, -0.1, 0.1};
   const DesignVector dv(base, {d});
   const PropellerParams p = dv.Apply({0.05});
   EXPECT_NEAR(p.pitch(0.2), base.pitch(0.2), 1e-15);

@@ -56,11 +56,11 @@ TEST_F(Cli, CheckOfABadCaseExitsWithTwo) {
 
 TEST_F(Cli, NotImplementedAnalysisExitsWithTwoAndWritesNothing) {
   TempDir dir;
-  const auto case_file = dir.Write("modal.yaml", test::kFoilCase + "case: {analysis: optimize}\n");
+  const auto case_file = dir.Write("modal.yaml", test::kFoilCase + "case: {analysis: study}\n");
   const auto out = dir.path() / "out";
   EXPECT_EQ(Hydroflex(dir, "run '" + case_file.string() + "' --out '" + out.string() + "'"), 2);
   EXPECT_FALSE(std::filesystem::exists(out));
-  EXPECT_NE(Slurp(dir.path() / "stderr.txt").find("analysis 'optimize' is not implemented yet"), std::string::npos);
+  EXPECT_NE(Slurp(dir.path() / "stderr.txt").find("analysis 'study' is not implemented yet"), std::string::npos);
   // check accepts it.
   EXPECT_EQ(Hydroflex(dir, "check '" + case_file.string() + "'"), 0) << Slurp(dir.path() / "stderr.txt");
 }

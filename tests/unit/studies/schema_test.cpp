@@ -144,7 +144,7 @@ TEST(Schema, SectionsAndChildren) {
   EXPECT_FALSE(IsSection("mesh.chordwise_panels"));
   const auto top = ChildNames("");
   EXPECT_EQ(top, (std::vector<std::string>{"case", "geometry", "mesh", "material", "flow", "loads", "fem", "campbell",
-                                           "bem", "coupling", "unsteady", "output"}));
+                                           "bem", "coupling", "unsteady", "optimize", "output"}));
 }
 
 TEST(Schema, EditDistance) {
