@@ -253,10 +253,13 @@ std::vector<DesignPoint> EvaluateDesigns(const std::vector<const PropellerDesign
   HF_VERIFY(setups.size() == xs.size(), "EvaluateDesigns: " << setups.size() << " setups for " << xs.size() << " points");
   std::vector<DesignPoint> out(xs.size());
   const int count = static_cast<int>(xs.size());
+  int nt = 1;
 #ifdef _OPENMP
-  const int nt = std::max(1, std::min(count, threads > 0 ? threads : omp_get_max_threads()));
-#pragma omp parallel for schedule(dynamic) num_threads(nt)
+  nt = std::max(1, std::min(count, threads > 0 ? threads : omp_get_max_threads()));
 #endif
+  // One thread: a plain loop (inside even a one-thread OpenMP region the solvers' own parallel
+  // loops and BLAS were measured 3.5 x slower in wall time, waiting).
+#pragma omp parallel for schedule(dynamic) num_threads(nt) if (nt > 1)
   for (int i = 0; i < count; ++i) {
     try {
       out[i] = EvaluateDesign(*setups[i], xs[i], request);

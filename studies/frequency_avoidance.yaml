@@ -1,4 +1,28 @@
-# Frequency avoidance of a DTMB 4119-based polymer blade (issue 7).
+# Frequency avoidance of a DTMB 4119-based polymer blade (issue 7; FORMULATION.md 9-10).
+# Purpose : the first wet mode of the start lies 2.9 % above the third blade-rate harmonic 3Z n = 9n
+#           over the operating range (4.9 % at the design rpm), inside the 10 % margin. Minimise the
+#           blade mass while every tracked wet mode (1-3, followed by MAC) stays in its window
+#           between neighbouring excitation orders with a 10 % margin over 1030-1070 rpm, K_T within
+#           1 % of the start and the KS von Mises stress at most 5 % above the start. Run with SLSQP
+#           and again with Ipopt from the same start (compare_driver); the two must agree.
+# Blade   : DTMB 4119 geometry (../shared/data/dtmb4119), D = 0.3048 m, 3 blades, hub, 1050 rpm,
+#           J = 0.833. How the coincidence was made: the material. An aluminium 4119 (E 75 GPa) has
+#           its first wet mode at 40 shaft orders, far above any excitation; an isotropic polymer
+#           blade (E = 3.4 GPa, nu = 0.38, rho_s = 1250 kg/m^3: the class of a glass-filled
+#           polyamide model propeller) brings it to 165 Hz = 9.44 n, 4.9 % above 9n.
+# Orders  : shaft orders 1, 2 (what one blade sees of the wake's lowest harmonics) and blade-rate
+#           orders 1-4 (3n, 6n, 9n, 12n). Above 12n (1 + m) no order is listed: modes 2 and 3 only
+#           have a lower bound. With every shaft order listed, windows exist only below ~4.5 n.
+# Variables: thickness scale (all stations), root thickness scale (station r/R 0.2), pitch offset
+#           (P/D at every station; it keeps K_T while the sections thicken).
+# Model   : rigid-blade steady BEM loads (no deformed-blade iteration), mesher's wake panels, lumped
+#           added mass (key blade, all blades in phase, frozen wake), prestress of the centrifugal +
+#           mean hydrodynamic load, Coriolis neglected; wet frequencies at the design rpm define the
+#           windows (the Campbell plot shows them over rpm). Gradients: central differences over 6
+#           design points evaluated in parallel, semi-analytic wet-frequency sensitivities.
+# Sample run (README main command; 2 min on 2 cores):
+#   hydroflex run studies/frequency_avoidance.yaml --out results/frequency_avoidance
+#   (Ctrl-C stops cleanly; add --resume to continue from results/frequency_avoidance/evaluations.jsonl)
 case:
   name: frequency_avoidance
   analysis: optimize

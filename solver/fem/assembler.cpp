@@ -285,31 +285,31 @@ SparseMatrix Assembler::AssembleMatrix(Kernel&& kernel) const {
 
 template <typename Kernel>
 Eigen::VectorXd Assembler::AssembleVector(Kernel&& kernel) const {
+  // Element vectors in parallel, scattered in element order: the sum is bitwise the same for any
+  // number of threads (a resumed optimisation replays its evaluations exactly).
   const int ne = num_elements();
-  Eigen::VectorXd out = Eigen::VectorXd::Zero(dofs_.num_free());
+  std::vector<Eigen::VectorXd> element(static_cast<std::size_t>(ne));
   std::exception_ptr error;
-#pragma omp parallel
-  {
-    Eigen::VectorXd local = Eigen::VectorXd::Zero(dofs_.num_free());
-#pragma omp for schedule(dynamic, 8)
-    for (int e = 0; e < ne; ++e) {
-      try {
-        const Eigen::VectorXd fe = kernel(e);
-        if (fe.size() == 0) continue;
-        const auto& nodes = mesh_.elements[e].nodes;
-        for (int a = 0; a < static_cast<int>(3 * nodes.size()); ++a) {
-          const int eq = dofs_.Equation(3 * nodes[a / 3] + a % 3);
-          if (eq >= 0) local[eq] += fe[a];
-        }
-      } catch (...) {
+#pragma omp parallel for schedule(dynamic, 8)
+  for (int e = 0; e < ne; ++e) {
+    try {
+      element[static_cast<std::size_t>(e)] = kernel(e);
+    } catch (...) {
 #pragma omp critical(hf_fem_assembly_error)
-        if (!error) error = std::current_exception();
-      }
+      if (!error) error = std::current_exception();
     }
-#pragma omp critical(hf_fem_vector_sum)
-    out += local;
   }
   if (error) std::rethrow_exception(error);
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(dofs_.num_free());
+  for (int e = 0; e < ne; ++e) {
+    const Eigen::VectorXd& fe = element[static_cast<std::size_t>(e)];
+    if (fe.size() == 0) continue;
+    const auto& nodes = mesh_.elements[e].nodes;
+    for (int a = 0; a < static_cast<int>(3 * nodes.size()); ++a) {
+      const int eq = dofs_.Equation(3 * nodes[a / 3] + a % 3);
+      if (eq >= 0) out[eq] += fe[a];
+    }
+  }
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include <cstdlib>
 
 #include <cholmod.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <sstream>
@@ -55,16 +56,45 @@ void* HugeRealloc(void* old, std::size_t n) {
   return p;
 }
 
+int BlasThreads() {
+  static const int n = [] {
+    const char* env = std::getenv("HF_BLAS_THREADS");
+    return env ? std::max(1, std::atoi(env)) : 1;
+  }();
+  return n;
+}
+
 void PinBlasThreads() {
   static const bool done = [] {
     using SetThreads = void (*)(int);
-    int n = 1;
-    if (const char* env = std::getenv("HF_BLAS_THREADS")) n = std::max(1, std::atoi(env));
-    if (auto* f = reinterpret_cast<SetThreads>(::dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) f(n);
+    // OpenBLAS built on OpenMP (Debian's libopenblas0-openmp) implements the setter with
+    // omp_set_num_threads: it would leave the whole process on one OpenMP thread (measured: every
+    // parallel loop after the first factorisation ran serially). Keep the process's setting.
+    const int omp = omp_get_max_threads();
+    if (auto* f = reinterpret_cast<SetThreads>(::dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) f(BlasThreads());
+    omp_set_num_threads(omp);
     return true;
   }();
   (void)done;
 }
+
+/// The OpenMP build of OpenBLAS takes its thread count from the calling thread's OpenMP setting at
+/// every call: within a CHOLMOD call that setting is HF_BLAS_THREADS, restored afterwards (the
+/// setting belongs to the calling thread only, other threads are not affected).
+class BlasThreadScope {
+ public:
+  BlasThreadScope() : saved_(omp_get_max_threads()) {
+    if (saved_ != BlasThreads()) omp_set_num_threads(BlasThreads());
+  }
+  ~BlasThreadScope() {
+    if (saved_ != BlasThreads()) omp_set_num_threads(saved_);
+  }
+  BlasThreadScope(const BlasThreadScope&) = delete;
+  BlasThreadScope& operator=(const BlasThreadScope&) = delete;
+
+ private:
+  int saved_;
+};
 }  // namespace
 
 struct CholmodLlt::Impl {
@@ -120,6 +150,7 @@ struct CholmodLlt::Impl {
   const double* Solve2(int sys, const double* b) {
     b_view = DenseView(b, factor->n, 1);
     cholmod_common* c = &common;
+    const BlasThreadScope blas;
     const int ok = cholmod_solve2(sys, factor, &b_view, nullptr, &x, nullptr, &y, &e, c);
     HF_VERIFY(ok, "CHOLMOD solve failed (status " << c->status << ")");
     return static_cast<const double*>(x->x);
@@ -219,6 +250,7 @@ Status CholmodLlt::Factorize(const SparseMatrix& A, double min_rcond) {
   cholmod_sparse s = View(A);
   impl_->common.status = CHOLMOD_OK;
   impl_->numeric = false;
+  const BlasThreadScope blas;
   cholmod_factorize(&s, impl_->factor, &impl_->common);
   const int status = impl_->common.status;
   if (status == CHOLMOD_NOT_POSDEF || impl_->factor->minor < impl_->factor->n) {
@@ -273,7 +305,11 @@ Eigen::MatrixXd CholmodLlt::BackSolve(const Eigen::MatrixXd& X) const {
   cholmod_dense b = Impl::DenseView(X.data(), static_cast<std::size_t>(n_), k);
   cholmod_dense *xs = nullptr, *ys = nullptr, *es = nullptr;
   cholmod_common* c = &impl_->common;
-  const int ok = cholmod_solve2(CHOLMOD_Lt, impl_->factor, &b, nullptr, &xs, nullptr, &ys, &es, c);
+  int ok = 0;
+  {
+    const BlasThreadScope blas;
+    ok = cholmod_solve2(CHOLMOD_Lt, impl_->factor, &b, nullptr, &xs, nullptr, &ys, &es, c);
+  }
   if (ok) {
     const int* perm = static_cast<const int*>(impl_->factor->Perm);
     const double* s = static_cast<const double*>(xs->x);

@@ -276,9 +276,17 @@ int RunCommand(const std::filesystem::path& case_file, const std::optional<std::
         err << "hydroflex: error: --resume: " << previous.string() << " does not exist: no run to resume in " << dir.string() << "\n";
         return kExitInputError;
       }
+      // Compared without the comment header, which names the case file as it was typed.
+      auto body = [](const std::string& yaml) {
+        std::istringstream is(yaml);
+        std::string line, text_out;
+        while (std::getline(is, line))
+          if (line.rfind('#', 0) != 0) text_out += line + "\n";
+        return text_out;
+      };
       std::stringstream text;
       text << in.rdbuf();
-      if (text.str() != ResolvedYaml(config)) {
+      if (body(text.str()) != body(ResolvedYaml(config))) {
         err << "hydroflex: error: --resume: the case differs from the run recorded in " << dir.string()
             << " (compare its config.resolved.yaml); start a new run without --resume\n";
         return kExitInputError;

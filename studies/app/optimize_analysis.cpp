@@ -30,7 +30,14 @@ using Json = nlohmann::ordered_json;
 // --- Ctrl-C ---------------------------------------------------------------------------------------
 
 std::atomic<bool> g_interrupt{false};
-extern "C" void OnInterrupt(int) { g_interrupt.store(true); }
+/// First Ctrl-C: stop after the evaluation under way and write what the run has (the flag). A second
+/// one: the default action (terminate now). signal() and raise() are async-signal-safe.
+extern "C" void OnInterrupt(int) {
+  if (g_interrupt.exchange(true)) {
+    std::signal(SIGINT, SIG_DFL);
+    std::raise(SIGINT);
+  }
+}
 
 /// Installs the SIGINT handler for the lifetime of the object (restores the previous one).
 class InterruptGuard {
@@ -234,7 +241,11 @@ std::map<std::string, std::vector<RecordedEvaluation>> ReadRecords(const std::fi
     r.index = j.value("index", 0);
     r.with_gradients = j.value("gradients", false);
     const std::string st = j.value("status", "failure");
-    r.status = st == "ok" ? Status::Ok() : Status::Make(StatusCode::kFailure, j.value("message", ""));
+    StatusCode code = StatusCode::kFailure;
+    for (StatusCode k : {StatusCode::kOk, StatusCode::kNotConverged, StatusCode::kNotPositiveDefinite, StatusCode::kSingular,
+                         StatusCode::kInvalidInput, StatusCode::kNumericalError, StatusCode::kFailure, StatusCode::kInterrupted})
+      if (StatusName(k) == st) code = k;
+    r.status = Status::Make(code, j.value("message", ""));
     r.seconds = j.value("seconds", 0.0);
     r.x = JsonVector(j["x"]);
     r.values.f = j["f"].is_number() ? j["f"].get<double>() : NAN;
@@ -516,8 +527,11 @@ Status OptimizeAnalysis(AnalysisContext& ctx) {
     }
     replayed += replay.replayed();
     computed += replay.computed();
-    ctx.out << "  " << r.BriefReport() << " (" << Fmt(Seconds(t0), 4) << " s" << (replay.replayed() ? ", " + std::to_string(replay.replayed()) + " replayed" : "")
-            << ")\n";
+    ctx.out << "  " << r.BriefReport() << " (" << Fmt(Seconds(t0), 4) << " s"
+            << (replay.replayed() ? ", " + std::to_string(replay.replayed()) + " replayed" : "") << ")\n";
+    if (r.has_best_feasible && r.best_feasible_f < r.f)
+      ctx.out << "                best feasible point of the run (hydroflex's tolerance " << Fmt(dopt.constraint_tolerance, 3)
+              << "): f = " << Fmt(r.best_feasible_f, 10) << "\n";
     Json rj;
     rj["driver"] = name;
     rj["status"] = std::string(StatusName(r.status.code));
@@ -716,7 +730,7 @@ Status OptimizeAnalysis(AnalysisContext& ctx) {
       ctx.out << "  plot        : " << (ctx.out_dir / png).string() << "\n";
   ctx.out << "  best design : " << (ctx.out_dir / "best_design.yaml").string() << "\n";
   if (main.status.code == StatusCode::kInterrupted)
-    ctx.out << "  interrupted : resume with  hydroflex run " << c.source.string() << " --out " << ctx.out_dir.string() << " --resume\n";
+    ctx.out << "  interrupted : (a second Ctrl-C stops at once) resume with  hydroflex run " << c.source.string() << " --out " << ctx.out_dir.string() << " --resume\n";
   return main.status;
 }
 

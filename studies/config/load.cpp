@@ -606,6 +606,34 @@ class Loader {
     }
   }
 
+  /// The checks of a design variable that need the blade: the start value (1 for scale, 0 for
+  /// offset and linear) inside the bounds, the station index among the distribution's stations,
+  /// Young's modulus only as a scale factor with a positive lower bound.
+  void CheckVariableAgainstBlade(const OptimizeVariableConfig& v, const YAML::Node& item, const std::string& at,
+                                 const RunConfig& cfg) const {
+    const bool e = v.quantity == "youngs_modulus";
+    if (e && v.mode != "scale")
+      throw Fail(item["mode"] ? item["mode"] : item, at + ".mode", "youngs_modulus is a scale factor on E: use mode: scale");
+    const double start = v.mode == "scale" ? 1.0 : 0.0;
+    if (!(v.lower <= start && start <= v.upper)) {
+      std::ostringstream os;
+      os << "the bounds [" << FormatNumber(v.lower) << ", " << FormatNumber(v.upper) << "] of '" << v.name
+         << "' must contain its start value " << start << " (" << (v.mode == "scale" ? "scale factors start at 1" : "offsets start at 0")
+         << ")";
+      throw Fail(item["lower"], at + ".lower", os.str());
+    }
+    if (e && !(v.lower > 0)) throw Fail(item["lower"], at + ".lower", "the scale of Young's modulus must stay above 0");
+    if (!e && cfg.propeller) {
+      const int n = static_cast<int>(cfg.propeller->pitch.values().size());
+      if (v.index < -1 || v.index >= n) {
+        std::ostringstream os;
+        os << "station index " << v.index << " of '" << v.name << "' is outside [-1, " << n - 1 << "] (the " << n
+           << " stations of the radial distributions; -1 = all)";
+        throw Fail(item["index"] ? item["index"] : item, at + ".index", os.str());
+      }
+    }
+  }
+
   /// The optimize.* keys (analysis: optimize), after the schema checks.
   OptimizeConfig BuildOptimize(const RunConfig& cfg) const {
     OptimizeConfig o;
@@ -659,7 +687,9 @@ class Loader {
       throw FailKey(Has("optimize.frequencies.rpm_min") ? "optimize.frequencies.rpm_min" : "optimize.frequencies.rpm_max", os.str());
     }
     if (Has("optimize.variables")) {
-      for (const auto& item : values_.at("optimize.variables")) {
+      const YAML::Node& list = values_.at("optimize.variables");
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        const YAML::Node item = list[i];
         OptimizeVariableConfig v;
         v.name = item["name"].Scalar();
         v.quantity = item["quantity"].Scalar();
@@ -667,6 +697,7 @@ class Loader {
         v.mode = item["mode"] ? item["mode"].Scalar() : (v.quantity == "youngs_modulus" ? "scale" : "offset");
         v.lower = *ParseDoubleText(item["lower"].Scalar());
         v.upper = *ParseDoubleText(item["upper"].Scalar());
+        CheckVariableAgainstBlade(v, item, "optimize.variables[" + std::to_string(i) + "]", cfg);
         o.variables.push_back(v);
       }
     }

@@ -2,6 +2,7 @@
 // eigen-solves (issue 7 acceptance: 1e-4 relative for pitch, skew and thickness variables).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -44,22 +45,47 @@ PropellerProblemSetup Setup4119(int nc, int mr) {
   return s;
 }
 
+/// Largest |analytic - FD| / |FD| over modes and variables.
+double MaxRelativeError(const FrequencyGradient& g) {
+  double e = 0;
+  for (Eigen::Index i = 0; i < g.analytic.rows(); ++i)
+    for (Eigen::Index k = 0; k < g.analytic.cols(); ++k)
+      e = std::max(e, std::abs(g.analytic(i, k) - g.finite_difference(i, k)) / std::abs(g.finite_difference(i, k)));
+  return e;
+}
+
+// Issue 7 acceptance: the semi-analytic wet-frequency gradient (eigenvalue sensitivity with the
+// assembled K_eff and M + M^Lh differenced at the perturbed geometry, no eigen-solve there) agrees
+// with central differences of the eigen-solved, MAC-tracked wet frequencies within 1e-4 relative,
+// for a pitch, a skew and a thickness variable of the DTMB 4119 (aluminium, 1050 rpm, J 0.833,
+// 20 x 10 panels with hub). Both sides share the step h (a fraction of each variable's range), so
+// their difference is the O(h^2) error of the two difference formulas: it must shrink from h = 1e-2
+// to 1e-3 (convergence check). Measured: 1e-2 -> 3.2e-3, 1e-3 -> 3.1e-5 (modes 1-3).
 TEST(WetFrequencyGradient, SemiAnalyticMatchesCentralDifferences4119) {
   PropellerProblem problem(Setup4119(20, 10));
-  std::cout << "start f " << problem.start().frequencies_hz.transpose() << " timings geometry "
-            << problem.start().timings.geometry << " bem " << problem.start().timings.bem << " am "
-            << problem.start().timings.added_mass << " structure " << problem.start().timings.structure << " modes "
-            << problem.start().timings.modes << "\n";
-  for (double step : {1e-3, 1e-4}) {
-    const FrequencyGradient g = WetFrequencyGradient(problem, problem.StartX(), step, true);
-    ASSERT_TRUE(g.status.ok()) << g.status.message;
-    std::cout << "step " << step << "\nanalytic\n" << g.analytic << "\nfd\n" << g.finite_difference << "\n";
-    for (Eigen::Index i = 0; i < g.analytic.rows(); ++i)
-      for (Eigen::Index k = 0; k < g.analytic.cols(); ++k) {
-        const double rel = std::abs(g.analytic(i, k) - g.finite_difference(i, k)) / std::abs(g.finite_difference(i, k));
-        std::cout << "mode " << i << " var " << k << " rel " << rel << "\n";
-      }
-  }
+  ASSERT_EQ(problem.windows().size(), 3u);
+  const FrequencyGradient coarse = WetFrequencyGradient(problem, problem.StartX(), 1e-2, true);
+  const FrequencyGradient fine = WetFrequencyGradient(problem, problem.StartX(), 1e-3, true);
+  ASSERT_TRUE(coarse.status.ok()) << coarse.status.message;
+  ASSERT_TRUE(fine.status.ok()) << fine.status.message;
+  std::cout << "wet f [Hz] " << fine.frequencies_hz.transpose() << "\ndf/dp analytic (modes x pitch, skew_tip, thickness)\n"
+            << fine.analytic << "\ncentral differences\n" << fine.finite_difference << "\nmax relative error h = 1e-2: "
+            << MaxRelativeError(coarse) << ", h = 1e-3: " << MaxRelativeError(fine) << "\n";
+  EXPECT_LT(MaxRelativeError(fine), 1e-4);
+  EXPECT_LT(MaxRelativeError(fine), MaxRelativeError(coarse));
+  // Every entry is a real sensitivity (none is zero by construction).
+  EXPECT_GT(fine.analytic.cwiseAbs().minCoeff(), 1e-3);
+  // Thickness raises every wet frequency of this blade (stiffness ~ t^3 beats mass ~ t).
+  for (Eigen::Index i = 0; i < 3; ++i) EXPECT_GT(fine.analytic(i, 2), 0.0);
+}
+
+// The same at the demo resolution of the studies (40 x 20 panels with hub).
+TEST(WetFrequencyGradient, SemiAnalyticMatchesCentralDifferences4119Demo) {
+  PropellerProblem problem(Setup4119(40, 20));
+  const FrequencyGradient g = WetFrequencyGradient(problem, problem.StartX(), 1e-3, true);
+  ASSERT_TRUE(g.status.ok()) << g.status.message;
+  std::cout << "40 x 20: wet f [Hz] " << g.frequencies_hz.transpose() << ", max relative error " << MaxRelativeError(g) << "\n";
+  EXPECT_LT(MaxRelativeError(g), 1e-4);
 }
 
 }  // namespace
