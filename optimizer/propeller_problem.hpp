@@ -37,6 +37,8 @@
 
 namespace hf {
 
+/// The functionals a problem can minimise or constrain. A cavitation measure (e.g. the cavity
+/// area or volume of the sheet-cavitation BEM) belongs here once that solver exists.
 enum class DesignFunctional { kMass, kKsStress, kThrust, kForceHarmonic };
 DesignFunctional ParseDesignFunctional(const std::string& name, const std::string& key);
 std::string ToString(DesignFunctional f);

@@ -666,6 +666,14 @@ Status OptimizeAnalysis(AnalysisContext& ctx) {
                                      {"wet_modes", start.timings.modes}, {"unsteady_bem", start.timings.unsteady},
                                      {"total", start.timings.Total()}};
   }
+  {
+    const Json& sh = o["stage_share_of_design_evaluation"];
+    ctx.out << "  stages      : " << sh["base_evaluations"].get<int>() << " design evaluations of " << Fmt(sh["mean_seconds"].get<double>(), 3)
+            << " s on average: geometry and meshes " << Fmt(100 * sh["geometry_and_meshes"].get<double>(), 2) << " %, steady BEM "
+            << Fmt(100 * sh["steady_bem"].get<double>(), 3) << " %, added mass " << Fmt(100 * sh["added_mass"].get<double>(), 3)
+            << " %, structure " << Fmt(100 * sh["structure_static_stress"].get<double>(), 3) << " %, wet modes "
+            << Fmt(100 * sh["wet_modes"].get<double>(), 3) << " %, unsteady BEM " << Fmt(100 * sh["unsteady_bem"].get<double>(), 3) << " %\n";
+  }
   o["evaluations_computed"] = computed;
   o["evaluations_replayed"] = replayed;
 
