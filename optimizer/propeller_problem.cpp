@@ -168,7 +168,8 @@ Status PropellerProblem::Evaluate(const Eigen::VectorXd& x, bool with_gradients,
   const auto t0 = Clock::now();
   PropellerEvaluationRecord rec;
   rec.x = x;
-  const bool analytic = setup_.gradient.analytic_frequencies && !windows_.empty();
+  // Semi-analytic frequency rows with the central scheme only (propeller_problem.hpp).
+  const bool analytic = setup_.gradient.analytic_frequencies && setup_.gradient.central && !windows_.empty();
   DesignRequest req;
   req.modes = !windows_.empty();
   DesignPoint base = EvaluateDesign(setup_.design, x, req);
@@ -204,17 +205,6 @@ Status PropellerProblem::Evaluate(const Eigen::VectorXd& x, bool with_gradients,
     if (!pp[i].status.ok())
       return finish(Status::Make(pp[i].status.code, "finite-difference point of '" + setup_.design.variables[pts[i].variable].name +
                                                         "': " + pp[i].status.message));
-  // Base quadratic forms (psi^T M_w psi = 1 up to the eigensolver's normalisation).
-  Eigen::VectorXd a0, b0;
-  if (analytic && !central) {
-    DesignRequest q;
-    q.modes = false;
-    q.shapes = &shapes;
-    const DesignPoint b = EvaluateDesign(setup_.design, x, q);
-    if (!b.status.ok()) return finish(b.status);
-    a0 = b.shape_stiffness;
-    b0 = b.shape_mass;
-  }
   const int m = static_cast<int>(out->g.size()), p = static_cast<int>(out->h.size());
   Evaluation e_plus, e_minus;
   PrepareEvaluation(static_cast<int>(x.size()), m, p, false, &e_plus);
@@ -243,9 +233,9 @@ Status PropellerProblem::Evaluate(const Eigen::VectorXd& x, bool with_gradients,
       int gi = m;
       for (int w = static_cast<int>(windows_.size()) - 1; w >= 0; --w) {
         const double lambda = base.eigenvalues[rec.tracked[w]];
-        const double da = central ? pp[i].shape_stiffness[w] - pp[i + 1].shape_stiffness[w] : pp[i].shape_stiffness[w] - a0[w];
-        const double db = central ? pp[i].shape_mass[w] - pp[i + 1].shape_mass[w] : pp[i].shape_mass[w] - b0[w];
-        const double mass = central ? 0.5 * (pp[i].shape_mass[w] + pp[i + 1].shape_mass[w]) : b0[w];
+        const double da = pp[i].shape_stiffness[w] - pp[i + 1].shape_stiffness[w];
+        const double db = pp[i].shape_mass[w] - pp[i + 1].shape_mass[w];
+        const double mass = 0.5 * (pp[i].shape_mass[w] + pp[i + 1].shape_mass[w]);
         const double dlambda = (da - lambda * db) / (denom * mass);
         const double df = dlambda / (8 * kPi * kPi * ft[w]);
         if (windows_[w].order_above) out->jac_g(--gi, k) = df / windows_[w].upper_hz;

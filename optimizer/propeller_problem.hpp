@@ -22,8 +22,11 @@
 /// same differences of the assembled matrices (semi-analytic: no eigen-solve at the perturbed
 /// points). They contain every dependence on p: element geometry (K, M, M_P), the prestress through
 /// the static solution u0(p) (the static problem is re-solved at the perturbed geometry), and the
-/// added mass M^Lh(p) of the BEM on the perturbed blade. `analytic_frequencies: false` instead
-/// re-solves the eigenproblem at each perturbed point and tracks the mode by MAC.
+/// added mass M^Lh(p) of the BEM on the perturbed blade. `analytic_frequencies: false`, and the
+/// forward scheme, instead re-solve the eigenproblem at each perturbed point and track the mode by
+/// MAC: the fixed-shape forms psi^T K_eff(p) psi are strongly curved where the eigenvalue is not
+/// (thickness of the DTMB 4119: a''/a' = 72, against 0.6 for lambda), so a one-sided difference of
+/// them is O(36 h) wrong (measured 3 % at h = 8e-4), while the central one is O(h^2).
 #pragma once
 
 #include <functional>

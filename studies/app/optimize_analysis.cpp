@@ -222,6 +222,21 @@ struct HistoryFiles {
   }
 };
 
+/// The objective gradient of the first evaluation with gradients of `run` (the start), or empty.
+Eigen::VectorXd FirstGradient(const std::filesystem::path& jsonl, const std::string& run) {
+  std::ifstream in(jsonl);
+  std::string line;
+  while (std::getline(in, line)) {
+    try {
+      const Json j = Json::parse(line);
+      if (j.value("run", "") == run && j.value("gradients", false) && j.contains("grad_f")) return JsonVector(j["grad_f"]);
+    } catch (const std::exception&) {
+      // a torn line: skip
+    }
+  }
+  return {};
+}
+
 /// Records of a previous run (evaluations.jsonl), by driver run. A torn last line is skipped.
 std::map<std::string, std::vector<RecordedEvaluation>> ReadRecords(const std::filesystem::path& path, const ProblemDefinition& def,
                                                                    int* count) {
@@ -561,7 +576,8 @@ Status OptimizeAnalysis(AnalysisContext& ctx) {
     const DriverResult &a = results[0], &b = results[1];
     double dx = 0;
     for (int k = 0; k < def.n(); ++k)
-      dx = std::max(dx, std::abs(a.best_feasible_x[k] - b.best_feasible_x[k]) / (def.variables[k].upper - def.variables[k].lower));
+      if (!def.variables[k].fixed())
+        dx = std::max(dx, std::abs(a.best_feasible_x[k] - b.best_feasible_x[k]) / (def.variables[k].upper - def.variables[k].lower));
     o["driver_agreement"] = {{"compared", "best feasible point of each run"},
                              {"objective", {a.best_feasible_f, b.best_feasible_f}},
                              {"objective_relative_difference", std::abs(a.best_feasible_f - b.best_feasible_f) / std::abs(a.best_feasible_f)},
@@ -595,29 +611,14 @@ Status OptimizeAnalysis(AnalysisContext& ctx) {
   // from the start's gradient.
   {
     Json vj = Json::array();
-    Eigen::VectorXd g0;
-    for (const auto& [run, seq] : std::map<std::string, int>{{main.driver, 0}}) {
-      (void)seq;
-      std::ifstream in(hist.jsonl);
-      std::string line;
-      while (std::getline(in, line)) {
-        try {
-          const Json j = Json::parse(line);
-          if (j.value("run", "") == run && j.value("gradients", false) && j.contains("grad_f")) {
-            g0 = JsonVector(j["grad_f"]);
-            break;
-          }
-        } catch (const std::exception&) {
-        }
-      }
-    }
+    const Eigen::VectorXd g0 = FirstGradient(hist.jsonl, main.driver);
     const Eigen::VectorXd x0 = problem->StartX();
     double total = 0;
     if (g0.size() == x0.size())
       for (int k = 0; k < def.n(); ++k) total += g0[k] * (x_final[k] - x0[k]);
     for (int k = 0; k < def.n(); ++k) {
       Json e = {{"name", def.variables[k].name}, {"start", x0[k]}, {"final", x_final[k]},
-                {"change_over_range", (x_final[k] - x0[k]) / (def.variables[k].upper - def.variables[k].lower)},
+                {"change_over_range", def.variables[k].fixed() ? 0.0 : (x_final[k] - x0[k]) / (def.variables[k].upper - def.variables[k].lower)},
                 {"at_bound", x_final[k] <= def.variables[k].lower + 1e-9 ? "lower" : x_final[k] >= def.variables[k].upper - 1e-9 ? "upper" : ""}};
       if (g0.size() == x0.size()) {
         e["start_gradient"] = g0[k];

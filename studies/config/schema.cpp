@@ -289,7 +289,7 @@ std::vector<KeySpec> BuildSchema() {
       K("optimize.gradient.step", T::kDouble, "finite-difference step as a fraction of each variable's bound range")
           .Def(Num(opt.gradient_step)).Units("-").Min(Excl(0)).Max(Incl(0.1)),
       K("optimize.gradient.analytic_frequencies", T::kBool,
-        "wet-frequency gradients by d lambda = psi^T (dK - lambda dM) psi (no eigen-solve at the perturbed points)")
+        "central scheme: wet-frequency gradients by d lambda = psi^T (dK - lambda dM) psi (no eigen-solve at the perturbed points)")
           .Def(Bool(opt.analytic_frequencies)),
       K("optimize.gradient.threads", T::kInt, "design points evaluated at once (OpenMP); 0 = OMP_NUM_THREADS or all cores")
           .Def(std::to_string(opt.threads)).Units("-").Min(Incl(0)).Max(Incl(256)),

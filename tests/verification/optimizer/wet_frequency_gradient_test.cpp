@@ -79,6 +79,60 @@ TEST(WetFrequencyGradient, SemiAnalyticMatchesCentralDifferences4119) {
   for (Eigen::Index i = 0; i < 3; ++i) EXPECT_GT(fine.analytic(i, 2), 0.0);
 }
 
+// PropellerProblem::Evaluate's Jacobians (every constraint: K_T band, KS stress, frequency windows)
+// against central differences of its own values at x +- h e_k (eigen-solves there): the finite-
+// difference rows use the same formula (agreement to round-off, 1e-8 relative), the frequency rows
+// the semi-analytic sensitivities (1e-4, as above); the forward scheme (eigen-solves at x + h e_k,
+// see propeller_problem.hpp for why not the fixed-shape forms) agrees with the central one to O(h)
+// (1e-2).
+TEST(WetFrequencyGradient, ProblemJacobiansMatchDifferencesOfItsValues) {
+  PropellerProblemSetup s = Setup4119(20, 10);
+  s.windows.shaft_orders = {1, 2};
+  s.windows.blade_orders = {1, 2, 3, 4};
+  s.windows.margin = 0.1;
+  s.windows.tracked_modes = {1};
+  s.kt.mode = ThrustConstraint::Mode::kBand;
+  s.ks_max_ratio = 1.05;
+  s.objective = DesignFunctional::kMass;
+  PropellerProblem problem(s);
+  const ProblemDefinition def = ValidateProblem(problem);
+  const Eigen::VectorXd x = problem.StartX();
+  Evaluation e;
+  PrepareEvaluation(def.n(), def.m(), def.p(), true, &e);
+  ASSERT_TRUE(problem.Evaluate(x, true, &e).ok());
+  Eigen::MatrixXd fd(def.m(), def.n());
+  Eigen::VectorXd fd_f(def.n());
+  for (int k = 0; k < def.n(); ++k) {
+    const double h = s.gradient.step * (def.variables[k].upper - def.variables[k].lower);
+    Evaluation a, b;
+    PrepareEvaluation(def.n(), def.m(), def.p(), false, &a);
+    PrepareEvaluation(def.n(), def.m(), def.p(), false, &b);
+    Eigen::VectorXd xp = x, xm = x;
+    xp[k] += h;
+    xm[k] -= h;
+    ASSERT_TRUE(problem.Evaluate(xp, false, &a).ok());
+    ASSERT_TRUE(problem.Evaluate(xm, false, &b).ok());
+    fd.col(k) = (a.g - b.g) / (2 * h);
+    fd_f[k] = (a.f - b.f) / (2 * h);
+  }
+  EXPECT_LT((e.grad_f - fd_f).norm(), 1e-8 * fd_f.norm());
+  for (int i = 0; i < def.m(); ++i) {
+    const bool frequency = def.inequality_names[i][0] == 'f';
+    const double scale = std::max(fd.row(i).norm(), 1e-12);
+    EXPECT_LT((e.jac_g.row(i) - fd.row(i)).norm() / scale, frequency ? 1e-4 : 1e-8) << def.inequality_names[i];
+  }
+  // Forward differences.
+  PropellerProblemSetup sf = s;
+  sf.gradient.central = false;
+  PropellerProblem forward(sf);
+  Evaluation ef;
+  PrepareEvaluation(def.n(), def.m(), def.p(), true, &ef);
+  ASSERT_TRUE(forward.Evaluate(x, true, &ef).ok());
+  for (int i = 0; i < def.m(); ++i)
+    EXPECT_LT((ef.jac_g.row(i) - e.jac_g.row(i)).norm() / std::max(e.jac_g.row(i).norm(), 1e-12), 1e-2)
+        << def.inequality_names[i] << "\nforward " << ef.jac_g.row(i) << "\ncentral " << e.jac_g.row(i);
+}
+
 // The same at the demo resolution of the studies (40 x 20 panels with hub).
 TEST(WetFrequencyGradient, SemiAnalyticMatchesCentralDifferences4119Demo) {
   PropellerProblem problem(Setup4119(40, 20));
