@@ -1,6 +1,7 @@
 #include "studies/app/bem_analyses.hpp"
 
 #include "studies/app/plots.hpp"
+#include "studies/app/solver_options.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -78,12 +79,7 @@ Status OpenWaterAnalysis(AnalysisContext& ctx) {
   if (!solver.status().ok()) return solver.status();
   const KeyBladeLayout& layout = solver.lifting().layout();
 
-  SteadyOptions opt;
-  opt.kutta = c.bem.kutta == KuttaKind::kMorino ? KuttaCondition::kMorino : KuttaCondition::kPressure;
-  opt.kutta_tolerance = c.bem.kutta_tolerance;
-  opt.kutta_max_iterations = c.bem.kutta_max_iterations;
-  opt.friction_coefficient = c.bem.friction_coefficient;
-  opt.rho = c.flow.density;
+  const SteadyOptions opt = SteadyBemOptions(c);
 
   const std::vector<double>& js = c.flow.advance_ratios;
   std::vector<OpenWaterPoint> points(js.size());

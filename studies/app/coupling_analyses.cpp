@@ -10,6 +10,7 @@
 #include "parametrization/meshing/vtu_writer.hpp"
 #include "solver/coupling/propeller_hydroelastic.hpp"
 #include "solver/coupling/propeller_time_domain.hpp"
+#include "studies/app/solver_options.hpp"
 #include "studies/app/plots.hpp"
 #include "studies/config/schema.hpp"
 #include "studies/app/structural_model.hpp"
@@ -29,11 +30,7 @@ PropellerHydroelasticOptions Options(const RunConfig& c, const ModalOptions& mod
   o.advance_ratio = c.flow.advance_ratio;
   o.rpm = c.flow.rpm;
   o.diameter = c.propeller->diameter;
-  o.bem.kutta = c.bem.kutta == KuttaKind::kMorino ? KuttaCondition::kMorino : KuttaCondition::kPressure;
-  o.bem.kutta_tolerance = c.bem.kutta_tolerance;
-  o.bem.kutta_max_iterations = c.bem.kutta_max_iterations;
-  o.bem.friction_coefficient = c.bem.friction_coefficient;
-  o.bem.rho = c.flow.density;
+  o.bem = SteadyBemOptions(c);
   o.repanel_wake = c.bem.repanel_wake;
   o.hydro.wake = c.coupling.elastic_wake == "morino_kutta" ? ElasticWake::kMorinoKutta : ElasticWake::kFrozen;
   o.hydro.damping = c.coupling.damping;
@@ -61,15 +58,7 @@ Status TimeDomainPart(AnalysisContext& ctx, const IsotropicMaterial& material) {
   o.rpm = c.flow.rpm;
   o.diameter = c.propeller->diameter;
   o.hub_ratio = c.propeller->hub_ratio;
-  o.unsteady.step_deg = c.unsteady.step_deg;
-  o.unsteady.min_revolutions = c.unsteady.min_revolutions;
-  o.unsteady.max_revolutions = c.unsteady.max_revolutions;
-  o.unsteady.periodic_tolerance = c.unsteady.periodic_tolerance;
-  o.unsteady.bem.kutta = c.bem.kutta == KuttaKind::kMorino ? KuttaCondition::kMorino : KuttaCondition::kPressure;
-  o.unsteady.bem.kutta_tolerance = c.bem.kutta_tolerance;
-  o.unsteady.bem.kutta_max_iterations = c.bem.kutta_max_iterations;
-  o.unsteady.bem.friction_coefficient = c.bem.friction_coefficient;
-  o.unsteady.bem.rho = c.flow.density;
+  o.unsteady = UnsteadyBemOptions(c);
   o.hydro.wake = c.coupling.elastic_wake == "morino_kutta" ? ElasticWake::kMorinoKutta : ElasticWake::kFrozen;
   o.hydro.damping = c.coupling.damping;
   o.hydro.velocity = c.coupling.damping_velocity == "inflow" ? DampingVelocity::kInflow : DampingVelocity::kTotal;

@@ -17,6 +17,7 @@
 #include "optimizer/replay_problem.hpp"
 #include "parametrization/core/atomic_file.hpp"
 #include "parametrization/meshing/vtu_writer.hpp"
+#include "studies/app/solver_options.hpp"
 #include "studies/app/plots.hpp"
 #include "studies/app/structural_model.hpp"
 #include "studies/config/load.hpp"
@@ -93,11 +94,7 @@ PropellerProblemSetup MakeProblemSetup(const RunConfig& c) {
   d.density = c.material.density;
   d.rpm = c.flow.rpm;
   d.advance_ratio = c.flow.advance_ratio;
-  d.bem.kutta = c.bem.kutta == KuttaKind::kMorino ? KuttaCondition::kMorino : KuttaCondition::kPressure;
-  d.bem.kutta_tolerance = c.bem.kutta_tolerance;
-  d.bem.kutta_max_iterations = c.bem.kutta_max_iterations;
-  d.bem.friction_coefficient = c.bem.friction_coefficient;
-  d.bem.rho = c.flow.density;
+  d.bem = SteadyBemOptions(c);
   d.spin_softening = c.fem.spin_softening;
   d.stress_stiffening = c.fem.stress_stiffening;
   d.modes = c.fem.modes;
@@ -107,10 +104,7 @@ PropellerProblemSetup MakeProblemSetup(const RunConfig& c) {
   d.force.bearing = o.force_bearing;
   d.force.component = ComponentIndex(o.force_component);
   d.force.order = o.force_order;
-  d.force.unsteady.step_deg = c.unsteady.step_deg;
-  d.force.unsteady.min_revolutions = c.unsteady.min_revolutions;
-  d.force.unsteady.max_revolutions = c.unsteady.max_revolutions;
-  d.force.unsteady.periodic_tolerance = c.unsteady.periodic_tolerance;
+  d.force.unsteady = UnsteadyBemOptions(c);
   d.force.wake = c.flow.wake;
   s.objective = ParseDesignFunctional(o.objective, "optimize.objective");
   using TM = ThrustConstraint::Mode;

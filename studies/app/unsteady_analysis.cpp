@@ -8,6 +8,7 @@
 #include "parametrization/core/atomic_file.hpp"
 #include "parametrization/meshing/vtu_writer.hpp"
 #include "solver/bem/unsteady_solver.hpp"
+#include "studies/app/solver_options.hpp"
 #include "studies/app/plots.hpp"
 #include "studies/app/structural_model.hpp"
 #include "studies/config/schema.hpp"
@@ -26,16 +27,7 @@ Status UnsteadyAnalysis(AnalysisContext& ctx) {
   const RunConfig& c = ctx.config;
   if (c.geometry_kind != GeometryKind::kPropeller || !c.propeller)
     return Status::Make(StatusCode::kInvalidInput, "unsteady needs a propeller");
-  UnsteadyOptions o;
-  o.step_deg = c.unsteady.step_deg;
-  o.min_revolutions = c.unsteady.min_revolutions;
-  o.max_revolutions = c.unsteady.max_revolutions;
-  o.periodic_tolerance = c.unsteady.periodic_tolerance;
-  o.bem.kutta = c.bem.kutta == KuttaKind::kMorino ? KuttaCondition::kMorino : KuttaCondition::kPressure;
-  o.bem.kutta_tolerance = c.bem.kutta_tolerance;
-  o.bem.kutta_max_iterations = c.bem.kutta_max_iterations;
-  o.bem.friction_coefficient = c.bem.friction_coefficient;
-  o.bem.rho = c.flow.density;
+  UnsteadyOptions o = UnsteadyBemOptions(c);
   o.keep_fields = c.output.vtu && c.unsteady.vtu_every > 0;
   const double d = c.propeller->diameter, J = c.flow.advance_ratio;
   const UnsteadyPropellerSolver solver(ctx.meshes.panels, d, o);
