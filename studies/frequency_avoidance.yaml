@@ -20,7 +20,7 @@
 #           mean hydrodynamic load, Coriolis neglected; wet frequencies at the design rpm define the
 #           windows (the Campbell plot shows them over rpm). Gradients: central differences over 6
 #           design points evaluated in parallel, semi-analytic wet-frequency sensitivities.
-# Sample run (README main command; 2 min on 2 cores):
+# Sample run (README main command; about 1 min on 2 cores):
 #   hydroflex run studies/frequency_avoidance.yaml --out results/frequency_avoidance
 #   (Ctrl-C stops cleanly; add --resume to continue from results/frequency_avoidance/evaluations.jsonl)
 case:
