@@ -60,29 +60,43 @@ void PropellerDesignSetup::Validate() const {
     HF_INPUT_CHECK(!v.name.empty(), key + ".name", "design variable " << i << " has no name");
     for (std::size_t j = 0; j < i; ++j)
       HF_INPUT_CHECK(variables[j].name != v.name, key + ".name", "design variable name '" << v.name << "' is used twice");
-    HF_INPUT_CHECK(std::isfinite(v.lower) && std::isfinite(v.upper), key + ".lower",
-                   "bounds of '" << v.name << "' must be finite numbers");
-    HF_INPUT_CHECK(v.lower <= v.upper, key + ".lower",
-                   "bounds of '" << v.name << "': lower = " << v.lower << " is above upper = " << v.upper);
-    HF_INPUT_CHECK(v.lower <= v.initial() && v.initial() <= v.upper, key + ".lower",
-                   "bounds of '" << v.name << "' [" << v.lower << ", " << v.upper << "] must contain the baseline value "
-                                 << v.initial() << " (" << (v.youngs_modulus || v.blade.mode == BladeVariable::Mode::kScale
-                                                                ? "scale factors start at 1"
-                                                                : "offsets start at 0")
-                                 << ")");
     if (v.youngs_modulus) {
+      CheckVariableBounds(v.name, v.lower, v.upper, true, key);
       HF_INPUT_CHECK(v.lower > 0, key + ".lower", "the Young's modulus scale of '" << v.name << "' must stay above 0");
     } else {
-      const int n = static_cast<int>(Distribution(baseline, v.blade.quantity).values().size());
-      HF_INPUT_CHECK(v.blade.index >= -1 && v.blade.index < n, key + ".index",
-                     "control index " << v.blade.index << " of '" << v.name << "' is outside [-1, " << n - 1
-                                      << "] (the " << n << " stations of " << ToString(v.blade.quantity) << "; -1 = all)");
+      BladeVariable b = v.blade;
+      b.name = v.name;
+      b.lower = v.lower;
+      b.upper = v.upper;
+      CheckBladeVariable(b, baseline, key);
     }
   }
   HF_INPUT_CHECK(rpm > 0 && std::isfinite(rpm), "flow.rpm", "an optimisation needs a shaft speed flow.rpm > 0");
   HF_INPUT_CHECK(modes >= 1, "optimize.frequencies.modes", "at least one mode");
   HF_INPUT_CHECK(ks_rho > 0, "optimize.ks_rho", "the KS parameter must be positive");
   HF_INPUT_CHECK(stress_reference > 0, "optimize.stress_reference", "the stress reference must be positive");
+}
+
+PropellerVariable BladeDesignVariable(std::string name, BladeQuantity quantity, int index, BladeVariable::Mode mode,
+                                      double lower, double upper) {
+  PropellerVariable v;
+  v.name = std::move(name);
+  v.blade.name = v.name;
+  v.blade.quantity = quantity;
+  v.blade.index = index;
+  v.blade.mode = mode;
+  v.blade.lower = v.lower = lower;
+  v.blade.upper = v.upper = upper;
+  return v;
+}
+
+PropellerVariable YoungsModulusVariable(std::string name, double lower, double upper) {
+  PropellerVariable v;
+  v.name = std::move(name);
+  v.youngs_modulus = true;
+  v.lower = lower;
+  v.upper = upper;
+  return v;
 }
 
 PropellerParams DesignParams(const PropellerDesignSetup& setup, const Eigen::VectorXd& x, double* youngs_modulus) {

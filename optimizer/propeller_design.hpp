@@ -56,6 +56,11 @@ struct PropellerVariable {
   double initial() const { return youngs_modulus ? 1.0 : blade.initial(); }
 };
 
+/// A blade variable (quantity, station index or -1, mode) with bounds; and a scale of E.
+PropellerVariable BladeDesignVariable(std::string name, BladeQuantity quantity, int index, BladeVariable::Mode mode,
+                                      double lower, double upper);
+PropellerVariable YoungsModulusVariable(std::string name, double lower, double upper);
+
 /// Force harmonic of the unsteady BEM used as a functional.
 struct ForceHarmonicSetup {
   bool enabled = false;

@@ -1,5 +1,7 @@
 #include "parametrization/geometry/design_vector.hpp"
 
+#include <cmath>
+
 #include "parametrization/core/error.hpp"
 
 namespace hf {
@@ -51,15 +53,25 @@ DesignVector::DesignVector(PropellerParams baseline, std::vector<BladeVariable> 
     HF_INPUT_CHECK(!v.name.empty(), key + ".name", "design variable " << i << " has no name");
     for (std::size_t j = 0; j < i; ++j)
       HF_INPUT_CHECK(vars_[j].name != v.name, key + ".name", "design variable name '" << v.name << "' is used twice");
-    const int n = static_cast<int>(Distribution(base_, v.quantity).values().size());
-    HF_INPUT_CHECK(v.index >= -1 && v.index < n, key + ".index",
-                   "control index " << v.index << " of '" << v.name << "' is outside [-1, " << n - 1 << "]");
-    HF_INPUT_CHECK(v.lower < v.upper, key + ".lower",
-                   "bounds of '" << v.name << "': lower = " << v.lower << " must be < upper = " << v.upper);
-    HF_INPUT_CHECK(v.lower <= v.initial() && v.initial() <= v.upper, key + ".lower",
-                   "bounds of '" << v.name << "' [" << v.lower << ", " << v.upper
-                                 << "] must contain the baseline value " << v.initial());
+    CheckBladeVariable(v, base_, key);
   }
+}
+
+void CheckVariableBounds(const std::string& name, double lower, double upper, bool scale, const std::string& key) {
+  const double start = scale ? 1.0 : 0.0;
+  HF_INPUT_CHECK(std::isfinite(lower) && std::isfinite(upper), key + ".lower", "bounds of '" << name << "' must be finite numbers");
+  HF_INPUT_CHECK(lower <= upper, key + ".lower", "bounds of '" << name << "': lower = " << lower << " is above upper = " << upper);
+  HF_INPUT_CHECK(lower <= start && start <= upper, key + ".lower",
+                 "bounds of '" << name << "' [" << lower << ", " << upper << "] must contain the baseline value " << start << " ("
+                               << (scale ? "scale factors start at 1" : "offsets start at 0") << ")");
+}
+
+void CheckBladeVariable(const BladeVariable& v, const PropellerParams& p, const std::string& key) {
+  CheckVariableBounds(v.name, v.lower, v.upper, v.mode == BladeVariable::Mode::kScale, key);
+  const int n = static_cast<int>(Distribution(p, v.quantity).values().size());
+  HF_INPUT_CHECK(v.index >= -1 && v.index < n, key + ".index",
+                 "control index " << v.index << " of '" << v.name << "' is outside [-1, " << n - 1 << "] (the " << n
+                                  << " stations of " << ToString(v.quantity) << "; -1 = all)");
 }
 
 std::vector<double> DesignVector::Initial() const {

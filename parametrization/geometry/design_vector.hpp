@@ -49,6 +49,14 @@ class DesignVector {
   std::vector<BladeVariable> vars_;
 };
 
+/// Checks one variable against the blade: finite bounds, lower <= upper (equal bounds fix it), the
+/// start value initial() inside them, a control index among the distribution's stations (or -1).
+/// Throws hf::InputError with key `key` + ".lower" or ".index", naming the variable and the values.
+void CheckBladeVariable(const BladeVariable& v, const PropellerParams& p, const std::string& key);
+
+/// The bounds part of that check, for any variable named `name` whose start is 1 (`scale`) or 0.
+void CheckVariableBounds(const std::string& name, double lower, double upper, bool scale, const std::string& key);
+
 /// Applies one variable's value x to `p` (offset or scale of its control values; no bounds check,
 /// no validation).
 void ApplyBladeVariable(const BladeVariable& v, double x, PropellerParams* p);

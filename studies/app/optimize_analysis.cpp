@@ -71,23 +71,17 @@ PropellerProblemSetup MakeProblemSetup(const RunConfig& c) {
   d.baseline = *c.propeller;
   d.mesh = c.mesh;
   for (std::size_t i = 0; i < o.variables.size(); ++i) {
+    // The loader has checked the names, modes and bounds against the blade.
     const OptimizeVariableConfig& v = o.variables[i];
-    PropellerVariable p;
-    p.name = v.name;
-    p.lower = v.lower;
-    p.upper = v.upper;
     if (v.quantity == "youngs_modulus") {
-      p.youngs_modulus = true;
-      if (v.mode != "scale")
-        throw InputError("optimize.variables[" + std::to_string(i) + "].mode", "youngs_modulus is a scale factor (mode: scale)");
+      d.variables.push_back(YoungsModulusVariable(v.name, v.lower, v.upper));
     } else {
-      p.blade.quantity = ParseBladeQuantity(v.quantity, "optimize.variables[" + std::to_string(i) + "].quantity");
-      p.blade.index = v.index;
-      p.blade.mode = v.mode == "scale"    ? BladeVariable::Mode::kScale
-                     : v.mode == "linear" ? BladeVariable::Mode::kLinear
-                                          : BladeVariable::Mode::kOffset;
+      const BladeVariable::Mode mode = v.mode == "scale"    ? BladeVariable::Mode::kScale
+                                       : v.mode == "linear" ? BladeVariable::Mode::kLinear
+                                                            : BladeVariable::Mode::kOffset;
+      d.variables.push_back(BladeDesignVariable(
+          v.name, ParseBladeQuantity(v.quantity, "optimize.variables[" + std::to_string(i) + "].quantity"), v.index, mode, v.lower, v.upper));
     }
-    d.variables.push_back(p);
   }
   d.youngs_modulus = c.material.youngs_modulus;
   d.poisson_ratio = c.material.poisson_ratio;

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "hf/config.hpp"
+#include "parametrization/geometry/design_vector.hpp"
 #include "parametrization/geometry/radial_distribution.hpp"
 #include "parametrization/geometry/section.hpp"
 #include "studies/config/enum_names.hpp"
@@ -614,23 +615,24 @@ class Loader {
     const bool e = v.quantity == "youngs_modulus";
     if (e && v.mode != "scale")
       throw Fail(item["mode"] ? item["mode"] : item, at + ".mode", "youngs_modulus is a scale factor on E: use mode: scale");
-    const double start = v.mode == "scale" ? 1.0 : 0.0;
-    if (!(v.lower <= start && start <= v.upper)) {
-      std::ostringstream os;
-      os << "the bounds [" << FormatNumber(v.lower) << ", " << FormatNumber(v.upper) << "] of '" << v.name
-         << "' must contain its start value " << start << " (" << (v.mode == "scale" ? "scale factors start at 1" : "offsets start at 0")
-         << ")";
-      throw Fail(item["lower"], at + ".lower", os.str());
-    }
-    if (e && !(v.lower > 0)) throw Fail(item["lower"], at + ".lower", "the scale of Young's modulus must stay above 0");
-    if (!e && cfg.propeller) {
-      const int n = static_cast<int>(cfg.propeller->pitch.values().size());
-      if (v.index < -1 || v.index >= n) {
-        std::ostringstream os;
-        os << "station index " << v.index << " of '" << v.name << "' is outside [-1, " << n - 1 << "] (the " << n
-           << " stations of the radial distributions; -1 = all)";
-        throw Fail(item["index"] ? item["index"] : item, at + ".index", os.str());
+    // The parametrization's checks (design_vector.hpp), reported at this entry's node.
+    try {
+      if (e) {
+        CheckVariableBounds(v.name, v.lower, v.upper, true, at);
+        if (!(v.lower > 0)) throw InputError(at + ".lower", "the scale of Young's modulus must stay above 0");
+      } else if (cfg.propeller) {
+        BladeVariable b;
+        b.name = v.name;
+        b.quantity = ParseBladeQuantity(v.quantity, at + ".quantity");
+        b.index = v.index;
+        b.mode = v.mode == "scale" ? BladeVariable::Mode::kScale : v.mode == "linear" ? BladeVariable::Mode::kLinear : BladeVariable::Mode::kOffset;
+        b.lower = v.lower;
+        b.upper = v.upper;
+        CheckBladeVariable(b, *cfg.propeller, at);
       }
+    } catch (const InputError& err) {
+      const std::string field = LastComponent(err.key());
+      throw Fail(item[field] ? item[field] : item, err.key(), err.what());
     }
   }
 

@@ -30,17 +30,8 @@ hf::PropellerProblemSetup Study() {
   d.density = 1250;
   d.rpm = 1050;
   d.modes = 6;
-  auto var = [](const char* name, hf::BladeQuantity q, int index, hf::BladeVariable::Mode mode, double lo, double hi) {
-    hf::PropellerVariable v;
-    v.name = name;
-    v.blade.quantity = q;
-    v.blade.index = index;
-    v.blade.mode = mode;
-    v.lower = lo;
-    v.upper = hi;
-    return v;
-  };
   using M = hf::BladeVariable::Mode;
+  const auto var = hf::BladeDesignVariable;
   d.variables = {var("thickness", hf::BladeQuantity::kThickness, -1, M::kScale, 0.8, 1.5),
                  var("thickness_root", hf::BladeQuantity::kThickness, 0, M::kScale, 0.7, 1.6),
                  var("pitch", hf::BladeQuantity::kPitch, -1, M::kOffset, -0.05, 0.05)};

@@ -33,25 +33,10 @@ using Mode = BladeVariable::Mode;
 bool Contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 PropellerVariable Blade(const std::string& name, BladeQuantity q, int index, Mode mode, double lower, double upper) {
-  PropellerVariable v;
-  v.name = name;
-  v.blade.name = name;
-  v.blade.quantity = q;
-  v.blade.index = index;
-  v.blade.mode = mode;
-  v.lower = lower;
-  v.upper = upper;
-  return v;
+  return BladeDesignVariable(name, q, index, mode, lower, upper);
 }
 
-PropellerVariable YoungsModulus(double lower, double upper) {
-  PropellerVariable v;
-  v.name = "E";
-  v.youngs_modulus = true;
-  v.lower = lower;
-  v.upper = upper;
-  return v;
-}
+PropellerVariable YoungsModulus(double lower, double upper) { return YoungsModulusVariable("E", lower, upper); }
 
 /// DTMB 4119 with the coarse 20 x 10 mesh of the CLI tests and the polymer of
 /// studies/frequency_avoidance.yaml.

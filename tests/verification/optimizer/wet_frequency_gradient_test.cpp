@@ -24,16 +24,7 @@ PropellerProblemSetup Setup4119(int nc, int mr) {
   d.rpm = 1050;
   d.advance_ratio = 0.833;
   d.modes = 6;
-  auto var = [](std::string name, BladeQuantity q, int index, BladeVariable::Mode mode, double lo, double hi) {
-    PropellerVariable v;
-    v.name = std::move(name);
-    v.blade.quantity = q;
-    v.blade.index = index;
-    v.blade.mode = mode;
-    v.lower = lo;
-    v.upper = hi;
-    return v;
-  };
+  const auto var = BladeDesignVariable;
   d.variables = {var("pitch", BladeQuantity::kPitch, -1, BladeVariable::Mode::kOffset, -0.1, 0.1),
                  var("skew_tip", BladeQuantity::kSkew, 9, BladeVariable::Mode::kOffset, -10, 10),
                  var("thickness", BladeQuantity::kThickness, -1, BladeVariable::Mode::kScale, 0.7, 1.5)};
