@@ -1,4 +1,4 @@
-# hf_opt: the optimisation layer (FORMULATION.md 9-10): Problem / EvaluationCache, the reduced and
+# hf_opt: the optimisation layer (docs/theory.md 9-10): Problem / EvaluationCache, the reduced and
 # scaled problem the drivers see, NLopt (C++ API) and Ipopt 3.11 (TNLP) drivers with hydroflex's own
 # status mapping and feasibility check; the propeller design problem on the coupled solver (design
 # evaluation, frequency windows with MAC tracking, parallel finite-difference and semi-analytic

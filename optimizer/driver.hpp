@@ -1,6 +1,6 @@
 /// \file driver.hpp
 /// \brief The driver interface shared by the NLopt and Ipopt wrappers: options, result, and the
-/// steps every run takes (FORMULATION.md 9, "Optimisers"; STYLE.md conventions 3-5).
+/// steps every run takes (docs/theory.md 9, "Optimisers"; docs/conventions.md 9.2-9.4).
 ///
 /// Driver::Minimize
 ///  1. validates the options and the problem (hf::InputError, before any evaluation);

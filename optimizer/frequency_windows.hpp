@@ -1,5 +1,5 @@
 /// \file frequency_windows.hpp
-/// \brief Frequency-separation constraints in the band form of FORMULATION.md 10(a), and mode
+/// \brief Frequency-separation constraints in the band form of docs/theory.md 10(a), and mode
 /// tracking by MAC.
 ///
 /// Excitations (in shaft orders e, frequency e n): shaft orders k (what one blade sees in the wake)

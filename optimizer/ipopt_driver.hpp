@@ -1,7 +1,7 @@
 /// \file ipopt_driver.hpp
 /// \brief Ipopt 3.11 (Debian coinor-libipopt-dev, headers in coin/) through its TNLP interface:
 /// interior point, inequalities and equalities, limited-memory (L-BFGS) Hessian of the Lagrangian
-/// (`hessian_approximation limited-memory`, FORMULATION.md 9), dense Jacobian.
+/// (`hessian_approximation limited-memory`, docs/theory.md 9), dense Jacobian.
 ///
 /// Options set: hessian_approximation limited-memory, tol = ipopt_tol, constr_viol_tol =
 /// acceptable_constr_viol_tol = ipopt_constr_viol_tol (acceptable_tol keeps Ipopt's 1e-6),

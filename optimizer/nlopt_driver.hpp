@@ -1,5 +1,5 @@
 /// \file nlopt_driver.hpp
-/// \brief NLopt 2.7 algorithms through its C++ API (nlopt.hpp), FORMULATION.md 9 "Optimisers":
+/// \brief NLopt 2.7 algorithms through its C++ API (nlopt.hpp), docs/theory.md 9 "Optimisers":
 /// - LD_SLSQP: Kraft's sequential least squares QP; inequalities and equalities; dense BFGS.
 /// - LD_MMA, LD_CCSAQ: Svanberg's CCSA (MMA; CCSA with quadratic approximations); inequality
 ///   constraints only.

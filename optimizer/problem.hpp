@@ -1,15 +1,15 @@
 /// \file problem.hpp
-/// \brief The optimisation problem seen by hydroflex's drivers (FORMULATION.md 9):
+/// \brief The optimisation problem seen by hydroflex's drivers (docs/theory.md 9):
 /// \f[ \min_x f(x) \quad \text{s.t.}\quad g_i(x) \le 0\ (i < m),\quad h_j(x) = 0\ (j < p),\quad
 ///     l \le x \le u, \f]
 /// with the values and (optionally) the derivatives of f, g and h computed together by one
 /// Problem::Evaluate per design point, and an EvaluationCache that memoises the last point so that
 /// a driver asking for f and then for g at the same x costs one analysis.
 ///
-/// Error channels (STYLE.md convention 4): a failed evaluation (no convergence, a singular matrix, a
-/// NaN) is a non-ok hf::Status returned by Evaluate, never an exception; the drivers treat it as a
-/// rejected point (driver.hpp). Bad problem definitions (a lower bound above the upper one, NaN
-/// bounds, duplicate names) are hf::InputError from ValidateProblem.
+/// Error channels (docs/conventions.md 9.2): a failed evaluation (no convergence, a singular
+/// matrix, a NaN) is a non-ok hf::Status returned by Evaluate, never an exception; the drivers
+/// treat it as a rejected point (driver.hpp). Bad problem definitions (a lower bound above the
+/// upper one, NaN bounds, duplicate names) are hf::InputError from ValidateProblem.
 #pragma once
 
 #include <Eigen/Core>
@@ -47,7 +47,7 @@ struct Evaluation {
 };
 
 /// The interface a design problem implements. Constraints should be scaled to O(1) by the problem
-/// (FORMULATION.md 9, last line): hydroflex's feasibility tolerance is absolute on g and h.
+/// (docs/theory.md 9): hydroflex's feasibility tolerance is absolute on g and h.
 class Problem {
  public:
   virtual ~Problem() = default;

@@ -1,5 +1,5 @@
 /// \file propeller_design.hpp
-/// \brief One design evaluation of a propeller blade for the optimiser (issue 7): design vector ->
+/// \brief One design evaluation of a propeller blade for the optimiser: design vector ->
 /// blade -> BEM panels and solid mesh -> steady BEM on the rigid blade -> lumped added mass -> static
 /// centrifugal + hydrodynamic response and prestress -> wet modes -> stress aggregate, mass and
 /// (optionally) the unsteady force harmonics in a wake.
@@ -7,21 +7,21 @@
 /// Model choices (named so that a user can judge the numbers):
 /// - loads of the rigid (undeformed) blade: the deformed-blade iteration of RunPropellerHydroelastic
 ///   is left out, because its tolerance (|dK_T| < 1e-5) would be noise in the finite differences of
-///   every functional; for the shipped studies it changes K_T by < 0.1 % (issue 5, C3);
+///   every functional; for the shipped studies it changes K_T by < 0.1 % (docs/validation.md C3);
 /// - the helical wake keeps the mesher's panels (no RepanelWake): re-panelling picks an integer
 ///   number of wake panels from the trailing-edge panel length, a jump in every functional when a
 ///   design change crosses a count;
 /// - the pressure Kutta condition is solved to a tight tolerance (PropellerDesignSetup::bem) for the
 ///   same reason;
-/// - wet modes with the lumped added mass (seed paper eq. 48) of the key-blade problem, all blades
+/// - wet modes with the lumped added mass (paper eq. 48) of the key-blade problem, all blades
 ///   in phase, frozen elastic wake; Coriolis neglected; prestress of the centrifugal + mean
 ///   hydrodynamic load (K_eff = K + K_sigma - Omega^2 M_P).
 ///
 /// Stress aggregate: the von Mises (or largest principal) stress at every solid node (the stress
-/// tensor extrapolated from the Barlow points and averaged at shared nodes; FORMULATION.md 5.4),
+/// tensor extrapolated from the Barlow points and averaged at shared nodes; docs/theory.md 5.4),
 /// g = sigma / sigma_ref, and the
 /// Kreisselmeier-Steinhauser function KS = g_max + ln(sum exp(rho (g - g_max))) / rho
-/// (FORMULATION.md 9; g_max <= KS <= g_max + ln N / rho).
+/// (docs/theory.md 9; g_max <= KS <= g_max + ln N / rho).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 /// \file propeller_problem.hpp
-/// \brief The propeller design problem (issue 7): objective and constraints of EvaluateDesign
+/// \brief The propeller design problem: objective and constraints of EvaluateDesign
 /// (propeller_design.hpp), scaled to O(1) by their values at the start, with finite-difference
 /// gradients over design points evaluated in parallel (OpenMP) and semi-analytic wet-frequency
 /// sensitivities.
@@ -16,7 +16,8 @@
 /// Gradients. Every functional by finite differences of EvaluateDesign at x +- h e_k (central) or
 /// x + h e_k (forward), h = step x (upper - lower) (a fixed fraction of each variable's range;
 /// central points may lie up to h outside the bounds), the points evaluated in parallel. The wet
-/// eigenvalues by the eigenvalue sensitivity (FORMULATION.md 9), simple lambda with psi^T M_w psi = 1:
+/// eigenvalues by the eigenvalue sensitivity (docs/theory.md 9), simple lambda with
+/// psi^T M_w psi = 1:
 ///   d lambda / dp = psi^T (dK_eff/dp - lambda dM_w/dp) psi,   df/dp = (d lambda/dp) / (8 pi^2 f),
 /// with M_w = M + M^Lh and K_eff = K + K_sigma(sigma0) - Omega^2 M_P, whose derivatives are the
 /// same differences of the assembled matrices (semi-analytic: no eigen-solve at the perturbed

@@ -3,8 +3,9 @@
 ///
 /// For the free variables (lower < upper) of the original problem, the driver variable is
 /// \f[ z = \frac{x - l}{u - l} \in [0, 1] \f] when both bounds are finite, and otherwise
-/// \f$ z = x / s \f$ with s = DesignVariable::scale, or max(1, |x_0|) when that is 0 (FORMULATION.md 9:
-/// "scale all ... to O(1)"). Variables with lower == upper are removed and held at that value.
+/// \f$ z = x / s \f$ with s = DesignVariable::scale, or max(1, |x_0|) when that is 0
+/// (docs/theory.md 9: everything scaled to O(1)). Variables with lower == upper are removed and
+/// held at that value.
 /// Derivatives follow by the chain rule, \f$\partial f/\partial z_k = (\partial f/\partial x_i)\,
 /// dx_i/dz_k\f$. The constraints are passed through unchanged (the problem scales them).
 #pragma once

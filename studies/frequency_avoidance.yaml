@@ -1,11 +1,11 @@
-# Frequency avoidance of a DTMB 4119-based polymer blade (issue 7; FORMULATION.md 9-10).
+# Frequency avoidance of a DTMB 4119-based polymer blade (docs/theory.md 9-10).
 # Purpose : the first wet mode of the start lies 2.9 % above the third blade-rate harmonic 3Z n = 9n
 #           over the operating range (4.9 % at the design rpm), inside the 10 % margin. Minimise the
 #           blade mass while every tracked wet mode (1-3, followed by MAC) stays in its window
 #           between neighbouring excitation orders with a 10 % margin over 1030-1070 rpm, K_T within
 #           1 % of the start and the KS von Mises stress at most 5 % above the start. Run with SLSQP
 #           and again with Ipopt from the same start (compare_driver); the two must agree.
-# Blade   : DTMB 4119 geometry (../shared/data/dtmb4119), D = 0.3048 m, 3 blades, hub, 1050 rpm,
+# Blade   : DTMB 4119 geometry (studies/data/dtmb4119), D = 0.3048 m, 3 blades, hub, 1050 rpm,
 #           J = 0.833. How the coincidence was made: the material. An aluminium 4119 (E 75 GPa) has
 #           its first wet mode at 40 shaft orders, far above any excitation; an isotropic polymer
 #           blade (E = 3.4 GPa, nu = 0.38, rho_s = 1250 kg/m^3: the class of a glass-filled

@@ -1,4 +1,4 @@
-# Minimum blade-rate bearing thrust in the 3-cycle wake (issue 7, after issue 6).
+# Minimum blade-rate bearing thrust in the 3-cycle wake.
 # Purpose : minimise the first blade-rate harmonic (order 3 = Z) of the bearing thrust coefficient
 #           K_Fx of the unsteady BEM of the rigid DTMB 4119 in the representative 3-cycle wake
 #           (cases/wakes/dtmb4119_3cycle.csv; not measured, see its header), at steady K_T equal to

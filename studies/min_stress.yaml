@@ -1,4 +1,4 @@
-# Minimum stress at fixed thrust with the frequency windows held (issue 7).
+# Minimum stress at fixed thrust with the frequency windows held.
 # Purpose : start from the optimum of studies/frequency_avoidance.yaml (its best_design.yaml, rounded
 #           to 5 digits: thickness +5.6 %, root -11 %, P/D +0.0052) and minimise the KS von Mises
 #           stress (rho_KS = 50 over the solid nodes) at K_T equal to the start's, the blade mass at

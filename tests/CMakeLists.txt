@@ -1,7 +1,7 @@
 # Test suite. One GoogleTest executable per folder; ctest labels:
 #   unit          fast checks of one function or class
 #   verification  comparisons with exact or published references (may take seconds)
-#   long          slow verification cases (still run by CI, listed apart)
+#   (the slow refinement cases are verification tests whose names end in "Long": ctest -R 'Long$')
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -9,7 +9,8 @@ add_library(hf_test_support STATIC support/test_util.cpp support/blade_fixtures.
 target_link_libraries(hf_test_support PUBLIC hf_param GTest::gtest)
 target_include_directories(hf_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(hf_test_support PUBLIC
-  HF_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  HF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HF_STUDIES_DATA_DIR="${PROJECT_SOURCE_DIR}/studies/data"
   HF_CASES_DIR="${PROJECT_SOURCE_DIR}/studies/cases"
   HF_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 
@@ -25,7 +26,10 @@ function(hf_add_test_folder name folder)
   hf_set_warnings(${name})
   # ctest runs tests in parallel (-j2): one OpenMP/OpenBLAS thread per test avoids 2 x 2 busy-waiting
   # threads on 2 cores (measured: 4 min instead of 9 s for the FEM verification set).
-  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT 60)
+  # Parameterised tests are named by their name generator alone (NO_PRETTY_VALUES: no
+  # "# GetParam() = ..." suffix in the ctest name).
+  gtest_discover_tests(${name} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${ARG_LABEL} ENVIRONMENT "OMP_NUM_THREADS=1")
 endfunction()
 
 hf_add_test_folder(param_tests unit/parametrization LIBS hf_param LABEL unit)
@@ -51,6 +55,15 @@ if(TARGET hf_opt)
   hf_add_test_folder(optimizer_tests unit/optimizer LIBS hf_opt LABEL unit)
   hf_add_test_folder(optimizer_verification_tests verification/optimizer LIBS hf_opt LABEL verification)
 endif()
+
+# The repository stands alone: no tracked file names a folder beside the checkout, an absolute path
+# of one machine or a document that is not in the tree (and the guard finds planted ones).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME repo.self_contained
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/repo/check_self_contained.py ${PROJECT_SOURCE_DIR})
+add_test(NAME repo.guard_finds_planted_references
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/repo/check_self_contained.py --self-test)
+set_tests_properties(repo.self_contained repo.guard_finds_planted_references PROPERTIES LABELS unit)
 
 if(HF_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -1,5 +1,5 @@
 /// \file error.hpp
-/// \brief The two exception channels of hydroflex (STYLE.md convention 4).
+/// \brief The two exception channels of hydroflex (docs/conventions.md 9.2).
 ///
 /// - hf::Error: a broken precondition or internal inconsistency (HF_VERIFY, always on).
 /// - hf::InputError: bad user input, carrying the key path of the offending input (for example

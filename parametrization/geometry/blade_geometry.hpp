@@ -1,8 +1,9 @@
 /// \file blade_geometry.hpp
 /// \brief Blade descriptions (propeller and cantilever foil) and their surface maps X(side, x/c, eta).
 ///
-/// Frames (DESIGN.md): blade-fixed, x downstream along the shaft, y along the key blade's reference
-/// line, z completing a right-handed set; a right-handed propeller turns with Omega = (-omega, 0, 0),
+/// Frames (docs/conventions.md 2; the blade-fixed frame of the paper, Young 2007 sect. 2.1):
+/// blade-fixed, x downstream along the shaft, y along the key blade's reference line, z completing
+/// a right-handed set; a right-handed propeller turns with Omega = (-omega, 0, 0),
 /// so its blades move towards -theta, theta = atan2(z, y).
 ///
 /// Propeller (standard helicoidal construction, e.g. Kerwin's lecture notes; PSF-2/PROPCAV input):

@@ -8,8 +8,9 @@ namespace hf {
 
 namespace {
 
-// DTMB/DTRC modified NACA 66 thickness, t/t0 (shared/data/naca_sections/naca66_tmb_modified_thickness.csv,
-// column t_t0_recommended: OpenProp, a three.js generator and PROPAN P4119.DAT agree).
+// DTMB/DTRC modified NACA 66 thickness, t/t0
+// (tests/data/naca_sections/naca66_tmb_modified_thickness.csv, column t_t0_recommended: OpenProp,
+// a three.js generator and PROPAN P4119.DAT agree).
 const std::vector<double> kNaca66X = {0.0000, 0.0050, 0.0075, 0.0125, 0.0250, 0.0500, 0.0750,
                                       0.1000, 0.1500, 0.2000, 0.2500, 0.3000, 0.3500, 0.4000,
                                       0.4500, 0.5000, 0.5500, 0.6000, 0.6500, 0.7000, 0.7500,

@@ -9,10 +9,11 @@
 /// convention), so t0 is the maximum thickness measured normal to the mean line and f0 the maximum camber.
 ///
 /// Forms (all normalised so that max T = 1 and max F = 1 exactly):
-/// - kNaca66TmbModified: the DTMB/DTRC modified NACA 66 thickness table (shared/data/naca_sections,
-///   column t_t0_recommended), interpolated by a monotone cubic in sqrt(x) (LE-radius-like behaviour;
-///   the maximum stays exactly at the tabulated x = 0.45). Its TE thickness 0.0666 t0 is removed when
-///   the section is closed (the default): T_closed = T - T(1) ((x - 0.45)/0.55)^2 for x > 0.45.
+/// - kNaca66TmbModified: the DTMB/DTRC modified NACA 66 thickness table
+///   (tests/data/naca_sections/naca66_tmb_modified_thickness.csv, column t_t0_recommended),
+///   interpolated by a monotone cubic in sqrt(x) (LE-radius-like behaviour; the maximum stays
+///   exactly at the tabulated x = 0.45). Its TE thickness 0.0666 t0 is removed when the section
+///   is closed (the default): T_closed = T - T(1) ((x - 0.45)/0.55)^2 for x > 0.45.
 /// - kNaca4Digit: NACA 4-digit thickness, closed-TE coefficient -0.1036 (open TE with -0.1015 when
 ///   the TE is blunt), normalised by its numerical maximum (x = 0.2998...).
 /// - kElliptic: T = 2 sqrt(x (1 - x)).

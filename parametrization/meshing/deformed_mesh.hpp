@@ -28,8 +28,7 @@ namespace hf {
 /// - hub nodes of their own left in place (the hub is rigid; the root nodes it shares with the
 ///   blades are blade nodes, clamped in the FE model, so they move with the blade - by zero);
 /// - every wake node of strip row j of blade b translated by the displacement of its TE node
-///   (the wake sheet keeps its shape and stays attached to the deformed TE: FORMULATION 2.4,
-///   "wake geometry is kept");
+///   (the wake sheet keeps its shape and stays attached to the deformed TE; docs/theory.md 2.4);
 /// - centroids, normals, tangents and areas of all panels recomputed (UpdatePanelGeometry).
 /// Foils (`is_propeller` false) have one blade and no rotation; a wake, if any, is translated in
 /// the same way. Throws hf::InputError when key_blade_displacement.size() != nodes_per_blade, an

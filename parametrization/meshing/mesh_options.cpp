@@ -69,7 +69,7 @@ void MeshOptions::Validate() const {
                  "spanwise_panels = " << spanwise_panels << " is outside the allowed range [1, 200]");
   HF_INPUT_CHECK(fe_layers >= 1 && fe_layers <= 8, "mesh.fe.layers",
                  "layers = " << fe_layers << " is outside the allowed range [1, 8]");
-  // C3D20R meshes one element wide in two directions have zero-energy modes (FORMULATION 5.2):
+  // C3D20R meshes one element wide in two directions have zero-energy modes (docs/theory.md 5.2):
   // with one layer through the thickness we need >= 2 elements chordwise and spanwise.
   if (fe_element == FeElement::kHex20R && fe_layers == 1) {
     HF_INPUT_CHECK(spanwise_panels >= 2, "mesh.spanwise_panels",

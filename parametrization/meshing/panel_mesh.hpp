@@ -6,8 +6,9 @@
 /// the section, spanwise j = 0..MR. The ring starts at the trailing edge on the face, runs along the
 /// face to the LE and back along the back to the TE: face chord stations i = N..0, then back
 /// stations i = 0..N (N = NC/2), where a closed LE or TE contributes one shared node. For a sharp
-/// section K = NC, so NNODE = NC (MR + 1) blade nodes, as in the seed paper. Blade b's nodes follow
-/// at offset b * NNODE (its geometry is the key blade turned by 2 pi b / Z).
+/// section K = NC, so NNODE = NC (MR + 1) blade nodes, as in the paper (Young 2007, eq. 41).
+/// Blade b's nodes follow at offset b * NNODE (its geometry is the key blade turned by
+/// 2 pi b / Z).
 ///
 /// Panels are ordered so that n = (x3 - x1) x (x4 - x2) / |...| points into the fluid and the
 /// panel area is |(x3 - x1) x (x4 - x2)| / 2 (the exact vector area of any surface spanning the

@@ -9,7 +9,7 @@
 namespace hf {
 
 namespace {
-// Natural coordinates of the 20 Hex20 nodes (ABAQUS order, FORMULATION.md 5.1).
+// Natural coordinates of the 20 Hex20 nodes (ABAQUS order, docs/theory.md 5.1).
 Eigen::MatrixXd MakeHex20Coords() {
   Eigen::MatrixXd c(20, 3);
   c << -1, -1, -1, 1, -1, -1, 1, 1, -1, -1, 1, -1,  //
@@ -19,7 +19,7 @@ Eigen::MatrixXd MakeHex20Coords() {
       -1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0;       // 17-20 vertical mid-edges
   return c;
 }
-// (L1, L2, zeta) of the 15 Wedge15 nodes (FORMULATION.md 5.3).
+// (L1, L2, zeta) of the 15 Wedge15 nodes (docs/theory.md 5.3).
 Eigen::MatrixXd MakeWedge15Coords() {
   Eigen::MatrixXd c(15, 3);
   c << 1, 0, -1, 0, 1, -1, 0, 0, -1,  //

@@ -1,5 +1,5 @@
 /// \file shape_functions.hpp
-/// \brief Shape functions and quadrature rules of the solid elements (FORMULATION.md section 5).
+/// \brief Shape functions and quadrature rules of the solid elements (docs/theory.md section 5).
 ///
 /// Node orders are ABAQUS/CalculiX. Hex: natural coordinates (xi, eta, zeta) in [-1, 1]^3.
 /// Wedge: triangle coordinates (L1, L2) with L3 = 1 - L1 - L2 (node 1 at L1 = 1, node 2 at L2 = 1,

@@ -6,11 +6,12 @@
 /// local axes xi along the chord, eta along the span, zeta from face to back; where the section
 /// closes (sharp LE or TE) the element is a 15-node wedge whose triangles lie in the chord-thickness
 /// plane and whose extrusion runs along the span. Node order is ABAQUS/CalculiX (C3D20, C3D15), see
-/// FORMULATION.md 5.1 and 5.3. For the linear comparison elements (Hex8, Hex8I) only corner nodes
+/// docs/theory.md 5.1 and 5.3. For the linear comparison elements (Hex8, Hex8I) only corner nodes
 /// exist and the closing elements are 6-node wedges.
 ///
 /// The outer corner nodes ARE the BEM blade nodes of the key blade: node id n < K (MR + 1) is BEM
-/// node n, with bit-identical coordinates, so panel-node maps need no search (seed paper, sect. 2.8).
+/// node n, with bit-identical coordinates, so panel-node maps need no search (as in the paper,
+/// Young 2007 sect. 2.8).
 #pragma once
 
 #include <string>

@@ -7,7 +7,7 @@ then one row per advance ratio (empty cells: not computed). Friction-corrected c
 inviscid ones dashed. --reference overlays a reference table with columns J and KTP (blade only) or
 KT_total, optionally KQP (multiplied by 10) or 10KQ_total, and eta0 (computed from KTP, KQP when
 those are given), e.g. the PROPAN numerical results of
-shared/data/dtmb4119/open_water_propan_inviscid_panel.csv.
+studies/data/dtmb4119/open_water_propan_inviscid_panel.csv.
 
 Usage: open_water.py CSV --out PNG [--title TEXT] [--reference CSV [--reference-label TEXT]]
 """

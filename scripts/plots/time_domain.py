@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Time-domain hydroelastic response from a hydroflex run folder (analysis: hydroelastic with
-coupling.time_domain), after the seed paper's Figs. 19-22.
+coupling.time_domain), after Figs. 19-22 of the paper (Young 2007).
 
 Reads DIR/time_domain.csv (per blade angle: tip_u_m, tip_v_m, tip_w_m, max_principal_pa, KT_rigid,
 KT_elastic, ...) and DIR/time_domain_harmonics.csv (amplitudes per shaft order: rigid_K_Fx,

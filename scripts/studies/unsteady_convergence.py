@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""Convergence of the unsteady BEM with the blade-angle step and the grid (issue 6; like the seed
-paper's Figs. 17-18): runs `hydroflex run` on a case with analysis: unsteady for every
+"""Convergence of the unsteady BEM with the blade-angle step and the grid (like Figs. 17-18 of
+the paper, Young 2007): runs `hydroflex run` on a case with analysis: unsteady for every
 (NC x MR, step) pair, then plots the key blade's K_T and 10 K_Q against the blade angle and writes
 a table of the mean and first blade-rate harmonic of K_T.
 

@@ -1,5 +1,6 @@
 # hf_bem: potential-based (Morino) panel method: influence kernels, dense influence matrices,
-# closed-body solver (FORMULATION.md sections 1-2).
+# closed-body solver, steady and unsteady key-blade solvers (docs/theory.md sections 1-3; Young
+# 2007 eqs. 1, 8, 11, 13-16, 20-21, 25-26).
 add_library(hf_bem
   body_meshes.cpp
   closed_body.cpp

@@ -1,7 +1,7 @@
 /// \file body_meshes.hpp
 /// \brief Panel meshes of closed validation bodies (sphere, ellipsoid, prolate spheroid) for the
-/// closed-body BEM tests (VALIDATION.md H2-H4). Straight-edged quadrilaterals whose nodes lie on
-/// the exact surface; shared nodes (watertight); normals into the fluid (outward), corners
+/// closed-body BEM tests (docs/validation.md H2-H4). Straight-edged quadrilaterals whose nodes lie
+/// on the exact surface; shared nodes (watertight); normals into the fluid (outward), corners
 /// counter-clockwise seen from outside. Panel kind is left at its default (kBlade); the strip and
 /// chord_index fields hold the panel's grid indices.
 #pragma once

@@ -1,6 +1,7 @@
 /// \file closed_body.hpp
 /// \brief Morino (potential-based) BEM for a closed, non-lifting body with a known normal
-/// derivative sigma = dphi/dn on every panel (FORMULATION.md 2.1 without the wake):
+/// derivative sigma = dphi/dn on every panel (docs/theory.md 2.1 without the wake; paper eq. 13
+/// without its wake integral, discretised as in eqs. 20-21):
 /// \f[ \sum_j (2\pi\delta_{ij} - D_{ij})\,\phi_j = -\sum_j S_{ij}\,\sigma_j \f]
 /// with D_ii the principal value of the own panel (0 when flat), collocation at the panels'
 /// corner averages, n into the fluid. phi is the perturbation potential [m^2/s]; for a body in a
@@ -16,9 +17,9 @@
 /// i.e. body + image carry the mirrored strengths (phi(R q) = phi(q), sigma(R q) = sigma(q)).
 ///
 /// The matrix is dense and non-symmetric (2nd-kind, well conditioned); it is factored once by a
-/// single-threaded partial-pivoting LU (DESIGN.md: Eigen's parallel LU was 5-40x slower on two
-/// cores) and reused for any number of right-hand sides. Numerical failures (singular matrix,
-/// NaN/Inf) are returned as a Status, never thrown.
+/// single-threaded partial-pivoting LU (docs/conventions.md 9.7: Eigen's parallel LU was 5-40x
+/// slower on two cores) and reused for any number of right-hand sides. Numerical failures
+/// (singular matrix, NaN/Inf) are returned as a Status, never thrown.
 #pragma once
 
 #include <Eigen/Core>
@@ -63,7 +64,7 @@ class ClosedBodySolver {
   Status Solve(const Eigen::MatrixXd& sigma, Eigen::MatrixXd* phi) const;
 
   /// Perturbation potential at points P in the fluid from Green's identity,
-  /// 4 pi phi(P) = sum_j D_j(P) phi_j - S_j(P) sigma_j (FORMULATION section 0); with a wall
+  /// 4 pi phi(P) = sum_j D_j(P) phi_j - S_j(P) sigma_j (docs/theory.md section 0); with a wall
   /// 4 pi phi(P) = sum_j [D_j(P) + D_j(R P)] phi_j - [S_j(P) + S_j(R P)] sigma_j. The expression
   /// is even about the wall, so a point behind it gets the value at its mirror image.
   Eigen::VectorXd PotentialAt(const std::vector<Vec3>& points, const Eigen::VectorXd& phi,
@@ -83,7 +84,7 @@ class ClosedBodySolver {
 /// columns 0-2 = n, columns 3-5 = (x - ref) x n.
 Eigen::MatrixXd RigidBodyNormals(const std::vector<PanelGeometry>& panels, const Vec3& ref);
 
-/// Added-mass matrix of the rigid body (FORMULATION 1.6 item 7, generalised to 6 modes):
+/// Added-mass matrix of the rigid body (docs/theory.md 1.6 item 7, generalised to 6 modes):
 /// \f$ m_{ij} = -\rho \sum_k \phi^{(j)}_k N_{i,k} S_k \f$ with sigma^(j) = N_j (unit velocity
 /// of mode j; the body moves, the fluid is at rest at infinity). Sign checked on the sphere:
 /// m_11 = +0.5 rho V. Translations [kg], coupling [kg m], rotations [kg m^2]. Moments about `ref`.

@@ -1,7 +1,7 @@
 /// \file eigen_threads.hpp
-/// \brief Eigen's own parallelism switched off for a scope (DESIGN.md: Eigen's parallel LU and GEMM
-/// lose on two cores against the OpenMP influence loops; dense solves and products run on one
-/// thread), the caller's setting restored on exit.
+/// \brief Eigen's own parallelism switched off for a scope (docs/conventions.md 9.7: Eigen's
+/// parallel LU and GEMM lose on two cores against the OpenMP influence loops; dense solves and
+/// products run on one thread), the caller's setting restored on exit.
 #pragma once
 
 #include <Eigen/Core>

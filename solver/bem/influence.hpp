@@ -1,7 +1,8 @@
 /// \file influence.hpp
 /// \brief Dense influence matrices of constant-strength source and dipole panels at field points
-/// (FORMULATION.md 1.5, 2.1): D_ij = D_j(P_i), S_ij = S_j(P_i) and, on request, the velocity
-/// matrices (A_xi)_ij = dD_j(P_i)/dxi, (B_xi)_ij = dS_j(P_i)/dxi, xi in {x, y, z}.
+/// (docs/theory.md 1.5, 2.1): D_ij = D_j(P_i), S_ij = S_j(P_i), the dipole and source coefficients
+/// of the discrete integral equation (paper eq. 20), and, on request, the velocity matrices
+/// (A_xi)_ij = dD_j(P_i)/dxi, (B_xi)_ij = dS_j(P_i)/dxi, xi in {x, y, z} (paper eqs. 25-26).
 ///
 /// Storage: Eigen::MatrixXd, column-major (Eigen's default, which is what PartialPivLU factors
 /// without a copy). Row i = field (collocation) point, column j = panel.
@@ -11,7 +12,8 @@
 /// is loaded once per block. The number of threads is OpenMP's (omp_set_num_threads /
 /// OMP_NUM_THREADS).
 ///
-/// Self terms (field point i is the control point of panel self_panel[i]) follow FORMULATION 1.3:
+/// Self terms (field point i is the control point of panel self_panel[i]) follow
+/// docs/theory.md 1.3:
 /// D_ii = principal value (0 on a flat panel; the solver adds the 2 pi explicitly), S_ii = closed
 /// form with z = 0; the velocity self terms are the fluid-side limits (dS_ii/dn = -2 pi, grad D_ii =
 /// vortex-ring value).
@@ -45,8 +47,8 @@ std::vector<Vec3> ControlPoints(const std::vector<PanelGeometry>& panels);
 /// potential of body + image is even in the distance to the plane, hence dphi/dn = 0 on it [D].
 /// The fluid lies on the side `normal` points to. Typical use: a cantilever foil clamped to a wall
 /// (root in the plane), or half of a body symmetric about the plane. Source: the image method for
-/// ground effect in Katz & Plotkin (2001) [R]; the kernel identity is derived from FORMULATION
-/// section 0 [D].
+/// ground effect in Katz & Plotkin (2001) [R]; the kernel identity is derived from the
+/// conventions of docs/theory.md section 0 [D].
 struct SymmetryPlane {
   Vec3 point = Vec3::Zero();  ///< a point of the plane [m]
   Vec3 normal{0, 1, 0};       ///< plane normal, into the fluid; normalised on use (must be != 0)
@@ -69,7 +71,8 @@ struct InfluenceMatrices {
 
 /// Velocity (gradient) influence matrices: A[k](i, j) = d D_j(P_i) / d x_k [1/m],
 /// B[k](i, j) = d S_j(P_i) / d x_k [-], k = 0, 1, 2 for x, y, z.
-/// For P_i in the fluid: d phi/d x_k (P_i) = (1/4 pi) [A[k] phi - B[k] sigma]_i (FORMULATION 1.5).
+/// For P_i in the fluid: d phi/d x_k (P_i) = (1/4 pi) [A[k] phi - B[k] sigma]_i
+/// (docs/theory.md 1.5).
 struct VelocityMatrices {
   std::array<Eigen::MatrixXd, 3> dipole;  ///< A_x, A_y, A_z
   std::array<Eigen::MatrixXd, 3> source;  ///< B_x, B_y, B_z

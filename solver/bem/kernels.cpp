@@ -57,7 +57,7 @@ inline void HalfAngleTerms(const Vec3& ra, const Vec3& rb, const Vec3& rc, doubl
 /// (-pi/2, pi/2), i.e. each triangle subtends less than pi: every point but the closest ones) the
 /// two half angles are added with one atan2 as the arguments of (den1 + i num1)(den2 + i num2),
 /// whose sum then stays in (-pi, pi) (no branch change); otherwise two atan2 as before, so the
-/// value is the two-triangle one everywhere (incl. the +-4 pi cases of FORMULATION 1.2).
+/// value is the two-triangle one everywhere (incl. the +-4 pi cases of docs/theory.md 1.2).
 inline double QuadDipole(const Corners& c) {
   double n1, d1, n2, d2;
   HalfAngleTerms(c.r[0], c.r[1], c.r[2], c.n[0], c.n[1], c.n[2], &n1, &d1);
@@ -80,7 +80,7 @@ void ExactLocal(const PanelGeometry& g, const Vec3& pl, bool grads, PanelInfluen
                 bool self) {
   const Corners t = CornerVectors(g.local, pl);  // true corners
   double d_true = QuadDipole(t);
-  if (self) d_true = std::remainder(d_true, kTwoPi);  // principal value (FORMULATION 1.3)
+  if (self) d_true = std::remainder(d_true, kTwoPi);  // principal value (docs/theory.md 1.3)
   Corners f;                                          // flat projection
   double d_flat = 0.0;
   if (g.flat) {
@@ -107,7 +107,7 @@ void ExactLocal(const PanelGeometry& g, const Vec3& pl, bool grads, PanelInfluen
   out.source = s - pl.z() * d_flat;
   out.dipole = d_true;
   if (grads) {
-    // Fluid-side limit for the own panel: dS/dn = -D_flat -> -2 pi (FORMULATION 1.5).
+    // Fluid-side limit for the own panel: dS/dn = -D_flat -> -2 pi (docs/theory.md 1.5).
     out.grad_source = Vec3(gx, gy, self ? -kTwoPi : -d_flat);
     out.grad_dipole = RingGradient(t);
   }

@@ -1,9 +1,11 @@
 /// \file kernels.hpp
 /// \brief Influence kernels of a constant-strength source and normal dipole on one quadrilateral
-/// panel (FORMULATION.md 1.1-1.4): potentials and their gradients with respect to the field point.
+/// panel (docs/theory.md 1.1-1.4): potentials and their gradients with respect to the field point.
+/// These are the panel integrals of G and dG/dn_q in the paper's eq. 13 (Young 2007), on flat or
+/// twisted quadrilaterals rather than the hyperboloidal panels of the paper (sect. 2.5.5).
 ///
-/// Conventions (FORMULATION.md section 0):
-/// - G = 1/r, r = |P - q|, no 1/(4 pi) inside the coefficients.
+/// Conventions (docs/theory.md section 0):
+/// - G = 1/r, r = |P - q| (the paper's G = 1/R), no 1/(4 pi) inside the coefficients.
 /// - Source potential  \f$S(P) = \int\int 1/r \, dS > 0\f$ [m].
 /// - Dipole potential  \f$D(P) = \int\int \partial_{n_q}(1/r)\,dS = \int\int (P-q)\cdot n / r^3\,dS\f$
 ///   [-], the solid angle subtended by the panel, positive when P lies on the side n points to.
@@ -14,22 +16,23 @@
 /// Methods:
 /// - exact (near field): the dipole is the van Oosterom-Strackee solid angle of the two triangles
 ///   (1,2,3) + (1,3,4) of the *true* corners, so a twisted (non-planar) panel is handled exactly
-///   (a constant dipole depends only on the boundary, FORMULATION 1.2); its gradient is the
+///   (a constant dipole depends only on the boundary, docs/theory.md 1.2); its gradient is the
 ///   vortex-ring (Biot-Savart) sum over the four straight edges, also exact for twisted panels.
-///   The source and its gradient are the closed forms of FORMULATION 1.1 on the flat projection of
-///   the panel onto its mean plane (normal = diagonal cross product, through the corner average);
-///   for a twisted panel this is an O(twist) approximation (FORMULATION 1.2 option (a)).
+///   The source and its gradient are the closed forms of docs/theory.md 1.1 on the flat
+///   projection of the panel onto its mean plane (normal = diagonal cross product, through the
+///   corner average); for a twisted panel this is an O(twist) approximation (docs/theory.md 1.2,
+///   option (a)).
 /// - second moment (R >= 3 d in kAuto): S and D expanded to second order about the area centroid with
 ///   the flat panel's second-moment tensor; the gradients are the exact derivatives of these
 ///   expansions (so the finite-difference consistency also holds in the far field).
 /// - monopole / point dipole (KernelMethod::kMonopole only; kAuto no longer switches to it): S = A/R, D = A R.n/R^3 and their exact derivatives.
 ///   Here d = the longer panel diagonal and R = |P - c_A| with c_A the area centroid
-///   (FORMULATION 1.4 recommendation; worst-case errors ~2.5e-4 at the first switch and ~1e-3 at
-///   the second, relative to A/R and A/R^2 respectively).
+///   (docs/theory.md 1.4 recommendation; worst-case errors ~2.5e-4 at the first switch and ~1e-3
+///   at the second, relative to A/R and A/R^2 respectively).
 ///
 /// Sources: Hess & Smith (1967); van Oosterom & Strackee (1983), IEEE Trans. Biomed. Eng. 30(2);
 /// Newman (1986), J. Eng. Math. 20; Katz & Plotkin (2001) ch. 10; expansions derived in
-/// FORMULATION 1.4.
+/// docs/theory.md 1.4.
 #pragma once
 
 #include <array>
@@ -42,7 +45,7 @@ namespace hf {
 /// Switch distances of the automatic kernel, in units of the panel's longer diagonal d.
 inline constexpr double kExactBelowDiagonals = 3.0;         ///< R < 3 d: exact closed forms
 /// 3 d <= R: second moment everywhere (the monopole switch at 8 d cost ~1e-3 in propeller
-/// influence sums; changed for the steady propeller solver, issue 4).
+/// influence sums, too much for the steady propeller solver, so it is no longer used).
 inline constexpr double kSecondMomentBelowDiagonals = std::numeric_limits<double>::infinity();
 
 /// Which formula PanelInfluence uses.
@@ -98,7 +101,7 @@ PanelInfluenceResult PanelInfluence(const PanelGeometry& panel, const Vec3& p, b
 /// never needed. P must not lie on the panel.
 double PanelDipole(const PanelGeometry& panel, const Vec3& p);
 
-/// Self influence at the panel's own control point `center` (FORMULATION 1.3):
+/// Self influence at the panel's own control point `center` (docs/theory.md 1.3):
 /// - source: closed form with z = 0 on the flat projection (S is continuous across the panel);
 /// - dipole: the principal value (0 for a flat panel; small for a twisted one), i.e. the
 ///   fluid-side limit minus 2 pi. The solver carries the 2 pi explicitly. Computed as the

@@ -1,8 +1,10 @@
 /// \file propeller_influence.hpp
-/// \brief Key-blade influence matrices of a lifting body with a trailing wake (FORMULATION.md 2.1,
-/// 2.2): the unknowns are the potentials of the key blade's panels (blade 0: blade surface, tip and
-/// root caps, hub sector); every other blade's panel is folded onto the key-blade panel it is the
-/// rotated copy of, and every wake panel onto the wake strip it belongs to:
+/// \brief Key-blade influence matrices of a lifting body with a trailing wake (docs/theory.md 2.1,
+/// 2.2): the coefficients A', B' and W of the paper's discrete integral equation (eq. 20; here D,
+/// S and W, summed over the blades k). The unknowns are the potentials of the key blade's panels
+/// (blade 0: blade surface, tip and root caps, hub sector); every other blade's panel is folded
+/// onto the key-blade panel it is the rotated copy of, and every wake panel onto the wake strip it
+/// belongs to (one jump per strip in steady flow):
 /// \f[ D_{ij} = \sum_{k=1}^{Z} D(P_i;\ j \text{ on blade } k),\quad
 ///     S_{ij} = \sum_k S(P_i;\ j_k),\quad W_{im} = \sum_k \sum_{a} D(P_i;\ \text{wake panel } (m, a) \text{ of blade } k). \f]
 /// Collocation points = corner averages of the key-blade panels; the self term is the principal
@@ -48,14 +50,14 @@ Status MakeKeyBladeLayout(const PanelMesh& mesh, KeyBladeLayout* layout);
 /// reject gives kInvalidInput naming the panel and its kind.
 Status MakeMeshPanelGeometry(const PanelMesh& mesh, int p, PanelGeometry* geometry);
 
-/// Re-panelling of the helical wake of a propeller mesh (FORMULATION 2.3: "the first wake panel
-/// length ~ TE panel length"): the mesher's wake has a constant panel angle (6 deg by default, a
-/// first panel 10-30 times longer than the cosine-spaced TE panel); K_T moved by 2 % between 6 and
-/// 12 deg panels. The helix of every wake node row (radius, start angle and axial advance per radian
-/// read from the mesh's first two wake nodes, so the pitch model is the mesher's) is re-sampled at
-/// angles psi_a with psi_1 = first_ratio * (TE panel length) / (helix arclength per radian, at the
-/// mean over the rows), psi_{a+1} - psi_a growing by `growth` up to max_angle_deg, to the mesh's
-/// wake length (or `revolutions` when > 0).
+/// Re-panelling of the helical wake of a propeller mesh (docs/theory.md 2.3: the first wake panel
+/// about as long as the TE panel): the mesher's wake has a constant panel angle (6 deg by default,
+/// a first panel 10-30 times longer than the cosine-spaced TE panel); K_T moved by 2 % between 6
+/// and 12 deg panels. The helix of every wake node row (radius, start angle and axial advance per
+/// radian read from the mesh's first two wake nodes, so the pitch model is the mesher's) is
+/// re-sampled at angles psi_a with psi_1 = first_ratio * (TE panel length) / (helix arclength per
+/// radian, at the mean over the rows), psi_{a+1} - psi_a growing by `growth` up to max_angle_deg,
+/// to the mesh's wake length (or `revolutions` when > 0).
 struct WakeRepanelOptions {
   double first_ratio = 1.0;     ///< first wake panel length / TE panel length [-]
   double growth = 1.25;         ///< ratio of consecutive panel angles [-]

@@ -44,7 +44,8 @@ SteadyLiftingSolver::SteadyLiftingSolver(const PanelMesh& mesh) : mesh_(&mesh) {
   if (!status_.ok()) return;
   t0 = std::chrono::steady_clock::now();
   const int n = layout_.size();
-  // A = 2 pi I - D, built in place of the dipole matrix's copy; single-threaded LU (DESIGN.md).
+  // A = 2 pi I - D (paper eq. 21), built in place of the dipole matrix's copy; single-threaded LU
+  // (docs/conventions.md 9.7).
   const int threads = Eigen::nbThreads();
   Eigen::setNbThreads(1);
   {
@@ -71,6 +72,7 @@ void SteadyLiftingSolver::Evaluate(const Eigen::VectorXd& phi, const std::vector
   const int n = layout_.size(), ns = layout_.strips();
   flow->cp.resize(n);
   const double inv = 1.0 / (v_ref * v_ref);
+  // Steady Bernoulli in the blade frame (paper eq. 8 without dphi/dt).
   for (int u = 0; u < n; ++u) flow->cp[u] = (v_in[u].squaredNorm() - flow->velocity[u].squaredNorm()) * inv;
   flow->te_cp_jump.resize(ns);
   for (int m = 0; m < ns; ++m) flow->te_cp_jump[m] = flow->cp[layout_.te_back[m]] - flow->cp[layout_.te_face[m]];
@@ -93,6 +95,7 @@ Status SteadyLiftingSolver::Solve(const std::vector<Vec3>& v_in, double v_ref,
     return fail(Status::Make(StatusCode::kInvalidInput, "inflow size differs from the number of unknowns"));
   if (!(v_ref > 0) || !std::isfinite(v_ref))
     return fail(Status::Make(StatusCode::kInvalidInput, "reference speed must be positive"));
+  // Kinematic condition on the blade and hub, sigma = dphi/dn = -V_in.n (paper eq. 16).
   f.sigma.resize(n);
   for (int u = 0; u < n; ++u) {
     if (!v_in[u].allFinite()) return fail(Status::Make(StatusCode::kInvalidInput, "non-finite inflow"));
@@ -102,7 +105,7 @@ Status SteadyLiftingSolver::Solve(const std::vector<Vec3>& v_in, double v_ref,
   Eigen::setNbThreads(1);
   const Eigen::VectorXd phi0 = lu_.solve(-(matrices_.source * f.sigma));
   Eigen::setNbThreads(threads);
-  // Morino: (I - K C) dphi = K phi0.
+  // Morino Kutta condition (paper eq. 15): (I - K C) dphi = K phi0.
   Eigen::MatrixXd kc(ns, ns);
   Eigen::VectorXd kphi0(ns);
   for (int m = 0; m < ns; ++m) {
@@ -166,7 +169,7 @@ Status SteadyLiftingSolver::Solve(const std::vector<Vec3>& v_in, double v_ref,
     }
   }
 
-  // Forces on the key blade's surface panels.
+  // Forces on the key blade's surface panels: -(p - p0) S n (paper eq. 11, per panel) + friction.
   const double q_ref = 0.5 * options.rho * v_ref * v_ref;
   f.panel_force_pressure.assign(n, Vec3::Zero());
   f.panel_force_friction.assign(n, Vec3::Zero());
@@ -202,6 +205,7 @@ Status SteadyPropellerSolver::Solve(double J, const SteadyOptions& options, Open
   const double n_rps = 10.0, omega = 2 * kPi * n_rps, va = J * n_rps * diameter_;
   const Vec3 big_omega(-omega, 0, 0);
   const auto& pts = solver_.matrices().points;
+  // Inflow in the blade-fixed frame, V_in = V_A e_x - Omega x x (paper eq. 1, uniform wake).
   std::vector<Vec3> v_in(pts.size());
   for (std::size_t i = 0; i < pts.size(); ++i) v_in[i] = Vec3(va, 0, 0) - big_omega.cross(pts[i]);
   p.status = solver_.Solve(v_in, n_rps * diameter_, options, &p.flow);

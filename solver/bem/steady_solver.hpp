@@ -1,23 +1,31 @@
 /// \file steady_solver.hpp
 /// \brief Steady Morino panel method for a lifting body with a trailing wake (propeller by the
-/// key-blade method, or a wing with Z = 1): FORMULATION.md 2.1-2.8.
+/// key-blade method, or a wing with Z = 1): docs/theory.md 2.1-2.8; the rigid-blade problem of
+/// the paper (Young 2007, sect. 2.5) without cavitation.
 ///
-/// Discrete BIE on the key blade (unknowns phi_u, sigma_u = -V_in.n_u known):
+/// Discrete BIE on the key blade (paper eq. 13, discretised as eqs. 20-21; unknowns phi_u,
+/// sigma_u = -V_in.n_u known from the kinematic condition, eq. 16):
 /// \f[ \sum_j (2\pi\delta_{ij} - D_{ij})\phi_j = -\sum_j S_{ij}\sigma_j + \sum_m W_{im}\Delta\phi_m. \f]
-/// A = 2 pi I - D is factored once per geometry (single-threaded partial-pivoting LU, DESIGN.md),
-/// together with C = A^-1 W (Ns extra right-hand sides). For a given inflow, phi0 = A^-1(-S sigma)
-/// and phi(Delta phi) = phi0 + C Delta phi, so both Kutta conditions reuse the one LU:
-/// - Morino: Delta phi_m = phi(back TE panel of m) - phi(face TE panel of m) =: (K phi)_m, i.e.
-///   (I - K C) Delta phi = K phi0 (an Ns x Ns system); algebraically identical to substituting the
-///   condition into the N x N system (Woodbury).
-/// - Iterative pressure Kutta (FORMULATION 2.5, Kinnas & Hsin 1992): Newton on
+/// Every wake panel of strip m carries the same jump Delta phi_m (eq. 14 with a steady TE value).
+/// A = 2 pi I - D is factored once per geometry (single-threaded partial-pivoting LU,
+/// docs/conventions.md 9.7), together with C = A^-1 W (Ns extra right-hand sides). For a given
+/// inflow, phi0 = A^-1(-S sigma) and phi(Delta phi) = phi0 + C Delta phi, so both Kutta conditions
+/// reuse the one LU:
+/// - Morino (paper eq. 15): Delta phi_m = phi(back TE panel of m) - phi(face TE panel of m)
+///   =: (K phi)_m, i.e. (I - K C) Delta phi = K phi0 (an Ns x Ns system); algebraically identical
+///   to substituting the condition into the N x N system (Woodbury).
+/// - Iterative pressure Kutta (docs/theory.md 2.5, Kinnas & Hsin 1992; the default, where the
+///   paper states Morino's eq. 15): Newton on
 ///   R_m = C_p(back TE panel) - C_p(face TE panel), Jacobian by perturbing each Delta phi_n (cheap:
 ///   phi + h C_n, no new solve), started from the Morino solution, with step halving when the
 ///   residual grows; stops at max |R_m| < tolerance, else kNotConverged (last finite iterate kept).
-/// Pressure (2.7, steady): C_p = (|V_in|^2 - |q|^2) / V_ref^2, p - p0 = rho V_ref^2 C_p / 2,
-/// V_ref = n D for a propeller (C_p on n^2 D^2). Forces (2.8): F_i = -(p_i - p0) S_i n_i
-/// + (rho/2) C_f |q_i|^2 S_i q_i/|q_i| on the key blade's surface panels (caps left out: their
-/// normals are radial for a propeller, and they are a few thin panels), moments about the origin.
+/// Pressure (docs/theory.md 2.7; paper eq. 8 without dphi/dt, the steady form of eq. 5; no
+/// hydrostatic term): C_p = (|V_in|^2 - |q|^2) / V_ref^2, p - p0 = rho V_ref^2 C_p / 2,
+/// V_ref = n D for a propeller (C_p on n^2 D^2). Forces (docs/theory.md 2.8; the panel-wise
+/// resultant of paper eq. 11, plus a friction term the inviscid paper does not have):
+/// F_i = -(p_i - p0) S_i n_i + (rho/2) C_f |q_i|^2 S_i q_i/|q_i| on the key blade's surface panels
+/// (caps left out: their normals are radial for a propeller, and they are a few thin panels),
+/// moments about the origin.
 #pragma once
 
 #include <Eigen/Core>
@@ -106,9 +114,10 @@ struct OpenWaterPoint {
   Status status;
 };
 
-/// Propeller in uniform axial inflow V_A e_x, rotating with Omega = -omega e_x (DESIGN.md):
-/// V_in = V_A e_x - Omega x x. K_T = T/(rho n^2 D^4) with T = -Z F_x (thrust upstream),
-/// K_Q = Q/(rho n^2 D^5) with Q = Z M_x (positive when it opposes the rotation), eta0 = J K_T/(2 pi K_Q).
+/// Propeller in uniform axial inflow V_A e_x, rotating with Omega = -omega e_x
+/// (docs/conventions.md 2): V_in = V_A e_x - Omega x x (paper eq. 1 with a uniform wake).
+/// K_T = T/(rho n^2 D^4) with T = -Z F_x (thrust upstream), K_Q = Q/(rho n^2 D^5) with
+/// Q = Z M_x (positive when it opposes the rotation), eta0 = J K_T/(2 pi K_Q).
 class SteadyPropellerSolver {
  public:
   /// \param mesh Z blades with wakes (BuildPanelMesh); \param diameter D [m]

@@ -17,7 +17,7 @@ namespace {
 /// Surface arclength between the control points of two adjacent panels a, b of a grid line:
 /// |c_a - m| + |m - c_b| with m the midpoint of their shared edge (nodes e0, e1). Around the
 /// leading edge this is the distance along the section (the straight chord between the two LE
-/// control points is up to ~40 % shorter with cosine spacing), FORMULATION 2.6.
+/// control points is up to ~40 % shorter with cosine spacing), docs/theory.md 2.6.
 double SurfaceGap(const PanelMesh& mesh, const Panel& a, const Panel& b, int e0, int e1) {
   const Vec3 m = 0.5 * (mesh.nodes[e0] + mesh.nodes[e1]);
   return (a.centroid - m).norm() + (m - b.centroid).norm();
@@ -82,8 +82,8 @@ Status SurfaceVelocity(const PanelMesh& mesh, const KeyBladeLayout& layout,
         return Status::Make(StatusCode::kNumericalError, "coincident control points on the blade grid");
       // Unit tangents of the panel itself (mid-edge to mid-edge, in the panel plane: the bilinear
       // map's derivatives at the control point); q_t = a t_s + b t_v with q_t.t_s = V_in.t_s +
-      // dphi/ds, q_t.t_v = V_in.t_v + dphi/dv (the sin/cos formula of FORMULATION 2.6, here with
-      // the Gram matrix of the two unit tangents).
+      // dphi/ds, q_t.t_v = V_in.t_v + dphi/dv (the sin/cos formula of docs/theory.md 2.6, here
+      // with the Gram matrix of the two unit tangents).
       const Vec3& ts = p.tangent_chord;
       const Vec3& tv = p.tangent_span;
       const double gsv = ts.dot(tv);

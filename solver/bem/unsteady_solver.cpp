@@ -153,7 +153,7 @@ UnsteadyResult UnsteadyPropellerSolver::Solve(double J, const WakeField& wakef) 
   r.steps_per_revolution = N;
   r.blades = z_;
 
-  // Inflow and sources of every step.
+  // Inflow (paper eq. 1) and sources sigma = -V_in.n (eq. 16) of every step.
   std::vector<std::vector<Vec3>> vin(N, std::vector<Vec3>(n));
   Eigen::MatrixXd sigma(n, N);
   for (int s = 0; s < N; ++s) {
@@ -168,7 +168,8 @@ UnsteadyResult UnsteadyPropellerSolver::Solve(double J, const WakeField& wakef) 
     r.status = Status::Make(StatusCode::kInvalidInput, "unsteady: non-finite inflow");
     return r;
   }
-  // Source part of the right-hand side, rhs_s(:, s) = -sum_b S^b sigma(:, s - b N_b).
+  // Source part of the right-hand side of paper eq. 20,
+  // rhs_s(:, s) = -sum_b S^b sigma(:, s - b N_b).
   Eigen::MatrixXd rhs_s = Eigen::MatrixXd::Zero(n, N);
   for (int b = 0; b < z_; ++b) {
     Eigen::MatrixXd shifted(n, N);
@@ -187,6 +188,7 @@ UnsteadyResult UnsteadyPropellerSolver::Solve(double J, const WakeField& wakef) 
   };
   auto evaluate = [&](const Eigen::VectorXd& phi, int s, Eval* e) {
     e->st = SurfaceVelocity(*mesh_, layout_, phi, vin[s], &e->q);
+    // Bernoulli in the blade frame (paper eq. 8), dphi/dt by second-order backward differences.
     const Eigen::VectorXd dphidt = (3 * phi - 4 * phi_h[Mod(s - 1, N)] + phi_h[Mod(s - 2, N)]) / (2 * dt);
     e->cp.resize(n);
     for (int u = 0; u < n; ++u) e->cp[u] = (vin[s][u].squaredNorm() - e->q[u].squaredNorm() - 2 * dphidt[u]) / vn2;
@@ -195,7 +197,7 @@ UnsteadyResult UnsteadyPropellerSolver::Solve(double J, const WakeField& wakef) 
     e->residual = ns ? e->jump.cwiseAbs().maxCoeff() : 0.0;
   };
 
-  // Morino operator (I - K C_w) and the TE difference K.
+  // Morino Kutta condition (paper eq. 15): operator (I - K C_w) and the TE difference K.
   Eigen::MatrixXd kc(ns, ns);
   for (int m = 0; m < ns; ++m) kc.row(m) = cw_.row(layout_.te_back[m]) - cw_.row(layout_.te_face[m]);
   const Eigen::PartialPivLU<Eigen::MatrixXd> morino(Eigen::MatrixXd::Identity(ns, ns) - kc);
@@ -249,7 +251,8 @@ UnsteadyResult UnsteadyPropellerSolver::Solve(double J, const WakeField& wakef) 
   for (int rev = 0; rev < o_.max_revolutions && !periodic; ++rev) {
     for (int s = 0; s < N; ++s) {
       ++r.total_steps;
-      // Explicit right-hand side: sources, other blades, older wake.
+      // Explicit right-hand side of paper eq. 20: sources, other blades, older wake (the jumps
+      // shed earlier, convected along the wake as in eq. 14).
       Eigen::VectorXd rhs = rhs_s.col(s);
       for (int b = 1; b < z_; ++b) rhs.noalias() += dipole_[b] * phi_h[Mod(s - b * nb_, N)];
       for (int m = 0; m < ns; ++m) {
@@ -305,7 +308,8 @@ UnsteadyResult UnsteadyPropellerSolver::Solve(double J, const WakeField& wakef) 
           }
         }
       }
-      // Forces of the key blade (blade frame), then the ship frame.
+      // Forces of the key blade (blade frame; paper eq. 11 per panel, plus friction), then the
+      // ship frame.
       Vec3 f = Vec3::Zero(), mo = Vec3::Zero();
       std::vector<Vec3> pf;
       if (o_.keep_fields) pf.assign(n, Vec3::Zero());

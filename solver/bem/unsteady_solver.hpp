@@ -1,6 +1,7 @@
 /// \file unsteady_solver.hpp
 /// \brief Unsteady Morino panel method of a propeller in a non-uniform effective wake by the
-/// key-blade method (FORMULATION.md 3; Kinnas & Hsin 1992; seed paper sect. 2.5.5).
+/// key-blade method (docs/theory.md 3; Kinnas & Hsin 1992; paper (Young 2007) sect. 2.5.5,
+/// without cavitation).
 ///
 /// Time: constant blade-angle step dtheta (N_rev = 360 / dtheta steps per revolution, N_b =
 /// N_rev / Z an integer), dt = dtheta / omega. The key blade's unknowns at step n are phi^n (blade,
@@ -8,11 +9,13 @@
 /// Blade b (the key blade turned by 2 pi b / Z against the rotation) carries what the key blade had
 /// when it was where blade b is: phi_b^n = phi^{n - b N_b}. Wake panels have the angular length
 /// dtheta; panel age a of blade b carries the jump its blade shed a steps ago (Kelvin: convection
-/// along the helical wake without change), i.e. the key blade's Delta phi^{n - a - b N_b}. So, with
-/// every wake panel folded into the column (strip m, lag d = (a + b N_b) mod N_rev),
+/// along the helical wake without change, paper eq. 14), i.e. the key blade's
+/// Delta phi^{n - a - b N_b}. So, with every wake panel folded into the column (strip m, lag
+/// d = (a + b N_b) mod N_rev), the discrete integral equation (paper eq. 20) reads
 /// \f[ (2\pi I - D^0)\phi^n = -\sum_b S^b\sigma^{n - bN_b} + \sum_{b \ge 1} D^b \phi^{n - bN_b}
 ///     + \sum_m \sum_{d} \bar W_{m,d}\,\Delta\phi_m^{n-d}, \f]
-/// D^b, S^b the influence of blade b's panels on the key blade's collocation points. Histories are
+/// D^b, S^b the influence of blade b's panels on the key blade's collocation points, and
+/// sigma = -V_in.n (eq. 16). Histories are
 /// kept for one revolution and used modulo N_rev, which is exact once the flow is periodic and is
 /// the usual fixed-point iteration over revolutions before that (the d = 0 columns, the current
 /// shed jump and the wake one or more revolutions old at the same phase, are implicit). The run
@@ -20,18 +23,19 @@
 /// it: "the first revolution takes the steady solution") and repeats revolutions until the key
 /// blade's K_T changes by less than periodic_tolerance at every step between two revolutions.
 ///
-/// Kutta condition at every step: Morino (Delta phi = phi(back TE) - phi(face TE)) or the
-/// iterative pressure Kutta condition (Newton on the TE pressure jump, Jacobian by perturbation,
-/// kept from step to step and refreshed when the residual stops falling). Pressure (Bernoulli in the
-/// blade-fixed frame, FORMULATION 2.7, no gravity): C_p = (|V_in|^2 - |q|^2 - 2 dphi/dt) / (n D)^2,
-/// dphi/dt at a fixed blade point by second-order backward differences
-/// (3 phi^n - 4 phi^{n-1} + phi^{n-2}) / (2 dt). Forces as the steady solver (pressure + constant-C_f
+/// Kutta condition at every step: Morino (paper eq. 15: Delta phi = phi(back TE) - phi(face TE))
+/// or the iterative pressure Kutta condition (Newton on the TE pressure jump, Jacobian by
+/// perturbation, kept from step to step and refreshed when the residual stops falling). Pressure
+/// (Bernoulli in the blade-fixed frame, paper eq. 8, docs/theory.md 2.7, no gravity):
+/// C_p = (|V_in|^2 - |q|^2 - 2 dphi/dt) / (n D)^2, dphi/dt at a fixed blade point by second-order
+/// backward differences (3 phi^n - 4 phi^{n-1} + phi^{n-2}) / (2 dt), where the paper uses a
+/// moving least-squares recovery. Forces as the steady solver (pressure + constant-C_f
 /// friction on the blade surface panels). The wake geometry is the steady helix of the mesh.
 ///
-/// Inflow in the blade frame: V_in = V_w(x, psi_n) - Omega x x, Omega = -omega e_x, V_w from the
-/// WakeField at the reference speed V_ref = J n D (so J is the advance ratio of the wake's
-/// reference speed; for the uniform wake it is the open-water J); psi_n = psi_0 + n dtheta is the
-/// key blade's ship angle (from top dead centre in the direction of rotation).
+/// Inflow in the blade frame (paper eq. 1): V_in = V_w(x, psi_n) - Omega x x, Omega = -omega e_x,
+/// V_w from the WakeField at the reference speed V_ref = J n D (so J is the advance ratio of the
+/// wake's reference speed; for the uniform wake it is the open-water J); psi_n = psi_0 + n dtheta
+/// is the key blade's ship angle (from top dead centre in the direction of rotation).
 #pragma once
 
 #include <Eigen/Core>

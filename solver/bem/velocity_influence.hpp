@@ -1,6 +1,6 @@
 /// \file velocity_influence.hpp
-/// \brief Folded velocity-influence matrices of the key-blade problem (FORMULATION.md 1.5, 7.1;
-/// issue 4, paper eq. 26): the gradients with respect to the field point of the folded dipole,
+/// \brief Folded velocity-influence matrices of the key-blade problem (docs/theory.md 1.5, 7.1;
+/// paper eqs. 25-26): the gradients with respect to the field point of the folded dipole,
 /// source and wake matrices of propeller_influence.hpp,
 /// \f[ (A_\xi)_{ij} = \sum_{k=1}^{Z} \partial_\xi D(P_i;\ j_k),\quad
 ///     (B_\xi)_{ij} = \sum_k \partial_\xi S(P_i;\ j_k),\quad
@@ -8,17 +8,18 @@
 /// xi in {x, y, z}, j_k = the panel of blade k that folds onto key-blade unknown j (the rotated
 /// copy, KeyBladeLayout::fold), wake panels summed per strip (KeyBladeLayout::wake_strip).
 ///
-/// Units and the 1/(4 pi) convention (FORMULATION section 0: G = 1/r, no 1/(4 pi) in the
+/// Units and the 1/(4 pi) convention (docs/theory.md section 0: G = 1/r, no 1/(4 pi) in the
 /// coefficients): A_xi [1/m], B_xi [-], W_xi [1/m]. With phi [m^2/s], sigma [m/s],
 /// delta_phi [m^2/s] the perturbation velocity is
 /// \f[ \nabla\phi(P_i) = \frac{1}{4\pi}\,[A_\xi\,\phi - B_\xi\,\sigma + W_\xi\,\Delta\phi]_i \ \text{[m/s]}, \f]
-/// and for the coupling (FORMULATION 7.1) the velocity per unit elastic source (wake frozen) is
-/// C_xi = (A_xi C - B_xi) / (4 pi), C = (2 pi I - D)^-1 (-S) (phi_e = C sigma_e): the 1/(4 pi) is
-/// NOT inside these matrices.
+/// and for the coupling (docs/theory.md 7.1) the velocity per unit elastic source (wake frozen) is
+/// C_xi = (A_xi C - B_xi) / (4 pi), C = (2 pi I - D)^-1 (-S) (phi_e = C sigma_e; paper eqs. 24,
+/// 27): the 1/(4 pi) is NOT inside these matrices. The paper writes eq. 25 with 2 pi on the left
+/// (on-surface form); here the field-point form with 4 pi and the fluid-side self terms below.
 ///
 /// Self terms (row i = collocation point = corner average of unknown i's own key-blade panel;
 /// only that panel, the other blades' copies are ordinary far/near pairs): the fluid-side limit
-/// of PanelSelfInfluence (FORMULATION 1.3, 1.5):
+/// of PanelSelfInfluence (docs/theory.md 1.3, 1.5):
 ///  - (B_xi)_ii: tangential closed form on the flat projection, normal part dS_ii/dn = -2 pi
 ///    exactly, i.e. the own panel contributes -(1/4 pi)(-2 pi) sigma_i = +sigma_i / 2 to the normal
 ///    velocity (the other half comes from the rest of the surface: the on-surface normal derivative
@@ -29,7 +30,7 @@
 ///    principal value, i.e. the fluid-side limit MINUS the local dipole-sheet jump (1/2) grad_s phi
 ///    (the vortex lines on opposite edges of the panel induce no tangential velocity at its centre):
 ///    (grad phi)_t . grad_s phi / |grad_s phi|^2 = 0.33 (20x10), 0.45 (40x20) -> 1/2. Callers that
-///    need the physical surface velocity (e.g. q_r . grad phi_e in FORMULATION 7.1) add
+///    need the physical surface velocity (e.g. q_r . grad phi_e in docs/theory.md 7.1) add
 ///    (1/2) grad_s phi (surface differentiation, surface_velocity.hpp) or use grad_s phi directly.
 /// Off-surface field points (AssembleKeyBladeVelocityAt with self_unknown[i] = -1) use the plain
 /// kernels: then grad phi is the exact gradient of the discrete potential

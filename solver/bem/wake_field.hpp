@@ -1,11 +1,12 @@
 /// \file wake_field.hpp
-/// \brief Effective inflow wake in the propeller disc (issue 6; FORMULATION.md 3; DESIGN.md: the
-/// ship-fixed frame is used only for the inflow wake).
+/// \brief Effective inflow wake in the propeller disc: the q_E of paper eq. 1 (docs/theory.md 3;
+/// docs/conventions.md 2: the ship-fixed frame is used only for the inflow wake).
 ///
 /// Ship-fixed frame: x downstream along the shaft (as the blade frame), position angle theta_s in
 /// the disc measured from top dead centre (the +y axis of the blade frame at blade angle 0) **in the
 /// direction of rotation** (clockwise seen from astern for the right-handed propeller, i.e. towards
-/// -z: theta_s = -atan2(z, y)). Components, as fractions of the reference speed V_ref:
+/// -z: theta_s = -atan2(z, y), the opposite sense to the paper's theta_s = arctan(z_s / y_s) of
+/// eq. 1). Components, as fractions of the reference speed V_ref:
 ///   v_x  axial, positive downstream (the direction of the inflow),
 ///   v_t  tangential, positive in the direction of rotation,
 ///   v_r  radial, positive outwards.
@@ -16,8 +17,9 @@
 /// Sampled wakes (a CSV grid of equally spaced angles) become the trigonometric interpolant of their
 /// samples (exact at the samples; K = floor(M / 2) for M angles, the Nyquist term of an even M
 /// kept with half weight, cosine only).
-/// The effective wake is treated as potential inflow (FORMULATION 2.7: Bernoulli's p0 + rho |V_in|^2
-/// / 2 assumes it); its interaction with the propeller's induced flow is not modelled here.
+/// The effective wake is treated as potential inflow (docs/theory.md 2.7: Bernoulli's
+/// p0 + rho |V_in|^2 / 2, paper eqs. 5 and 8, assumes it); its interaction with the propeller's
+/// induced flow is not modelled here.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,6 +1,6 @@
-# hf_coupling: fluid-structure coupling (seed paper sect. 2.6-2.9, FORMULATION.md 7): the panel <->
-# structural-node transformation T, added mass and hydrodynamic damping from the BEM influence
-# matrices, wet modes and the static hydroelastic analysis. Depends on hf_fem and hf_bem.
+# hf_coupling: fluid-structure coupling (Young 2007 sect. 2.6-2.9, docs/theory.md 7): the
+# panel <-> structural-node transformation T, added mass and hydrodynamic damping from the BEM
+# influence matrices, wet modes and the static hydroelastic analysis. Depends on hf_fem and hf_bem.
 add_library(hf_coupling
   hydro_matrices.cpp
   load_transfer.cpp

@@ -93,6 +93,7 @@ Status MakeStillWaterMatrices(const ClosedBodySolver& solver, WettedSurface surf
   h.rho = rho;
   h.surface = std::move(surface);
   ScopedEigenSingleThread one;
+  // C = A^-1 B column by column (paper eq. 24): the potential of a unit normal velocity per panel.
   const Status st = solver.Solve(Eigen::MatrixXd::Identity(solver.size(), solver.size()), &h.C);
   h.seconds_c = Seconds(t0);
   return st;
@@ -114,6 +115,7 @@ Status MakeLiftingMatrices(const SteadyLiftingSolver& solver, WettedSurface surf
   Eigen::MatrixXd wake_jump;  // Ns x N: Delta phi_e = wake_jump sigma_e (Morino Kutta only)
   {
     ScopedEigenSingleThread one;
+    // C = A^-1 B with A = 2 pi I - D, B = -S (paper eq. 24; wake frozen).
     h.C = solver.lu().solve(-solver.matrices().source);
     if (options.wake == ElasticWake::kMorinoKutta) {
       const KeyBladeLayout& L = solver.layout();
@@ -142,6 +144,8 @@ Status MakeLiftingMatrices(const SteadyLiftingSolver& solver, WettedSurface surf
   Status st = AssembleKeyBladeVelocity(solver.mesh(), solver.layout(), &vm);
   if (!st.ok()) return st;
   const double inv4pi = 1.0 / (4.0 * kPi);
+  // QC = sum_xi diag(q_xi) C_xi with C_xi = (A_xi C - B_xi) / 4 pi (paper eq. 27 and the [QC] of
+  // sect. 2.6.2; q the total steady velocity by default, the half-jump term is added below).
   h.R = Eigen::MatrixXd::Zero(n, n);
   h.Bq = Eigen::MatrixXd::Zero(n, n);
   for (int k = 0; k < 3; ++k) {
@@ -181,7 +185,8 @@ LumpedHydro LumpHydroMatrices(const HydroelasticMatrices& h) {
   const Incidence inc = NodeIncidence(s);
   const Eigen::VectorXd area = Areas(s);
 
-  // Consistent diagonals: M_(ad,ad) = -rho sum_i sum_j w_i n_id S_i C_ij w_j n_jd over panels at a.
+  // Consistent diagonals: M_(ad,ad) = -rho sum_i sum_j w_i n_id S_i C_ij w_j n_jd over panels at a
+  // (paper eqs. 40 and 44, with the sign of C used here).
   Eigen::VectorXd dm = Eigen::VectorXd::Zero(dofs), dd = Eigen::VectorXd::Zero(dofs);
   for (int a = 0; a < s.structure_nodes; ++a) {
     for (const auto& [i, wi] : inc[a])

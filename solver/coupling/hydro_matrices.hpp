@@ -1,10 +1,10 @@
 /// \file hydro_matrices.hpp
 /// \brief Added mass and hydrodynamic damping of a vibrating body from the BEM influence matrices
-/// (seed paper eqs. 23-27, 31-44; FORMULATION.md 7.1-7.2, pitfall 6).
+/// (paper eqs. 23-27, 31-44; docs/theory.md 7.1-7.2 and 12, pitfall 6).
 ///
-/// Elastic potential (paper eq. 24, our signs): the vibration potential phi_e solves the same
+/// Elastic potential (paper eqs. 23-24, our signs): the vibration potential phi_e solves the same
 /// integral equation as the rigid-blade problem with the normal velocity sigma_e = T u_dot
-/// (wetted_surface.hpp) as its Neumann data,
+/// (paper eq. 30; wetted_surface.hpp) as its Neumann data,
 /// \f[ (2\pi I - D)\,\varphi_e = -S\,\sigma_e \;\Rightarrow\; \varphi_e = C\sigma_e,\quad C = A^{-1}B,
 ///     \ A = 2\pi I - D,\ B = -S. \f]
 /// For a propeller D and S are the key-blade (folded) matrices: **all Z blades vibrate in phase**
@@ -17,8 +17,10 @@
 ///
 /// Linearised pressure (paper eq. 9 with 31-33): p_e = -rho (d phi_e/dt + q . grad phi_e), so with
 /// Sdiag = diag(S_i) and the force transfer F = -T^T Sdiag p (the transpose of T):
-/// \f[ M^h = -\rho\,T^T S_{diag}\,C\,T,\qquad D^h = -\rho\,T^T S_{diag}\,(QC)\,T, \f]
-/// the sign fixed by the sphere (r_x^T M^h r_x = +rho V / 2; tests). QC = sum_xi diag(q_xi) C_xi
+/// \f[ M^h = -\rho\,T^T S_{diag}\,C\,T,\qquad D^h = -\rho\,T^T S_{diag}\,(QC)\,T \f]
+/// (paper eqs. 35-36; per panel pair eqs. 40 and 44), the sign fixed by the sphere
+/// (r_x^T M^h r_x = +rho V / 2; tests). The paper writes these with +rho, i.e. with the opposite
+/// sign convention of C (or of the pressure force). QC = sum_xi diag(q_xi) C_xi
 /// with C_xi the velocity per unit sigma_e at the collocation points (paper eq. 27):
 /// \f[ C_\xi = \frac{A_\xi C - B_\xi}{4\pi} + \tfrac12 (G_s C)_\xi, \f]
 /// A_xi, B_xi the folded velocity matrices (velocity_influence.hpp), and (1/2) G_s phi the half
@@ -31,8 +33,8 @@
 /// with the Morino-Kutta elastic wake the wake's velocity W_xi Delta phi_e / 4 pi (Delta phi_e a
 /// linear function of sigma_e) is folded into B_q.
 ///
-/// Lumping (paper eq. 43, FORMULATION 7.2) per translational direction d: with the symmetric part
-/// M^h_s (same diagonal, same totals) and the rigid translation r_d,
+/// Lumping (paper eqs. 42-43, docs/theory.md 7.2) per translational direction d: with the
+/// symmetric part M^h_s (same diagonal, same totals) and the rigid translation r_d,
 /// \f[ m^{L}_{a,d} = M^h_{ad,ad}\;\frac{r_d^T M^h r_d}{\sum_b M^h_{bd,bd}}, \f]
 /// which conserves the total m_d = r_d^T M^h r_d exactly. Only the diagonal and the totals are
 /// needed: M^h_{ad,ad} sums over the (at most 4 x 4) pairs of panels that share node a, and

@@ -1,17 +1,17 @@
 /// \file load_transfer.hpp
-/// \brief Panel forces to structural nodal forces by the element face shape functions (issue 5:
-/// "the steady BEM pressure transferred to the FEM nodes consistently").
+/// \brief Panel forces to structural nodal forces by the element face shape functions: the
+/// consistent load {F} = int N^T P dS of paper eq. 11, with the pressure uniform on each panel.
 ///
 /// Each elastic BEM panel is an outer face of one solid element (its corners are that face's corner
 /// nodes: 8-node quadrilateral or 6-node triangle for the quadratic elements). A panel force F_i
 /// spread as a uniform traction F_i / A over the curved face gives the consistent nodal loads
 /// f_a = w_a F_i with w_a = (1/A) int_face N_a dA (sum_a w_a = 1; on a flat quadratic face the
-/// corners get negative weights, -1/12 each on a square). Unlike the corner average of the seed
-/// paper (F_i / 4 to each corner, wetted_surface.hpp), these loads are what the quadratic elements
-/// can represent, so no spurious stress concentration appears at thin edges where a corner force
-/// acts on a small element (measured on DTMB 4119 at 40x20, 1050 rpm, J 0.833: von Mises at the tip
-/// trailing edge 1.49 MPa with the corner transfer, 0.69 MPa with this one; the blade's maximum,
-/// 3.18 MPa near the root, is the same with both).
+/// corners get negative weights, -1/12 each on a square). Unlike the corner average of the paper
+/// (F_i / 4 to each corner, as behind its eq. 40; wetted_surface.hpp), these loads are what the
+/// quadratic elements can represent, so no spurious stress concentration appears at thin edges
+/// where a corner force acts on a small element (measured on DTMB 4119 at 40x20, 1050 rpm,
+/// J 0.833: von Mises at the tip trailing edge 1.49 MPa with the corner transfer, 0.69 MPa with
+/// this one; the blade's maximum, 3.18 MPa near the root, is the same with both).
 ///
 /// Moment: sum_a w_a x_a is the area centroid of the curved face, not the panel's collocation point
 /// c_i (the corner average) where the BEM applies F_i. The weights are therefore corrected by the

@@ -1,14 +1,16 @@
 /// \file propeller_hydroelastic.hpp
-/// \brief Steady hydroelastic analysis of a propeller blade (seed paper sect. 2.6-2.9; its stated
+/// \brief Steady hydroelastic analysis of a propeller blade (paper sect. 2.6-2.9; its stated
 /// future work for the deformed-blade iteration), and the still-water added mass of a foil.
 ///
 /// Propeller, at one operating point (advance ratio J, shaft speed n):
-/// 1. rigid blade: steady key-blade BEM (steady_solver.hpp) -> K_T, K_Q and per-panel forces;
+/// 1. rigid blade: steady key-blade BEM (steady_solver.hpp) -> K_T, K_Q and per-panel forces (the
+///    load F of paper eq. 11);
 /// 2. coupling matrices on the undeformed blade: C = A^-1 B (and QC), lumped M^Lh, D^Lh
 ///    (hydro_matrices.hpp);
-/// 3. static response (K - Omega^2 M_P) u = f_c(Omega) + f_h, f_h = the panel pressure and friction
-///    forces moved to the nodes by the element face shape functions (load_transfer.hpp) or to the
-///    corners (wetted_surface.hpp); force and moment conserved exactly either way;
+/// 3. static response (K - Omega^2 M_P) u = f_c(Omega) + f_h (paper eq. 10 without the inertia and
+///    damping terms), f_h = the panel pressure and friction forces moved to the nodes by the
+///    element face shape functions (load_transfer.hpp) or to the corners (wetted_surface.hpp);
+///    force and moment conserved exactly either way;
 ///    linear elasticity, small displacements, the load of the deformed blade applied to the
 ///    undeformed structural model;
 /// 4. deformed-blade iteration (beyond the paper): the BEM re-solved on the blade displaced by u
@@ -54,7 +56,7 @@ struct PropellerHydroelasticOptions {
   double relaxation = 1.0;        ///< w in (0, 1]
   int max_iterations = 30;
   double pitch_r_over_R = 0.7;    ///< section whose nose-tail pitch is reported
-  /// Panel forces to nodes: element face shape functions (load_transfer.hpp, default) or the seed
+  /// Panel forces to nodes: element face shape functions (load_transfer.hpp, default) or the
   /// paper's corner average (F_i / 4 per corner, wetted_surface.hpp). Both conserve force and moment.
   bool consistent_load_transfer = true;
 };

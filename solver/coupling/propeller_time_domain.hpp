@@ -1,7 +1,7 @@
 /// \file propeller_time_domain.hpp
-/// \brief The propeller's time-domain hydroelastic response in a wake (issue 6; seed paper sect. 5,
-/// Figs. 19-22): the unsteady rigid-blade BEM (solver/bem/unsteady_solver.hpp) gives F(t) over one
-/// periodic revolution; the lumped added mass and damping of the undeformed blade
+/// \brief The propeller's time-domain hydroelastic response in a wake (paper (Young 2007) sect. 5,
+/// Figs. 19-22; eqs. 45-47): the unsteady rigid-blade BEM (solver/bem/unsteady_solver.hpp) gives
+/// F(t) over one periodic revolution; the lumped added mass and damping of the undeformed blade
 /// (hydro_matrices.hpp, damping convected by the steady flow at the mean advance ratio) and
 /// K_eff = K + K_sigma - Omega^2 M_P with the prestress of the mean load enter
 /// RunTimeDomain (time_domain.hpp). Reported: rigid and elastic (F + f, eq. 47) force coefficients of

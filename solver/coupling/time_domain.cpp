@@ -43,6 +43,7 @@ TimeDomainResult RunTimeDomain(const Assembler& as, const SparseMatrix& K, const
   const Eigen::VectorXd mx = dofs.Restrict(m_lumped);
   const Eigen::VectorXd dx = d_lumped.size() ? dofs.Restrict(d_lumped) : Eigen::VectorXd::Zero(n);
   SparseMatrix C = o.rayleigh_mass * M + o.rayleigh_stiffness * K;
+  // M + M^Lh and C_s + D^Lh of paper eq. 45.
   const SparseMatrix Mw = M + Diagonal(mx), Cw = C + Diagonal(dx);
   const double omega = 2 * kPi / (N * dt);
 
@@ -137,6 +138,7 @@ TimeDomainResult RunTimeDomain(const Assembler& as, const SparseMatrix& K, const
       tip_now.row(s) = tip_of(hht.d()).transpose();
       if (rev + 1 >= o.min_revolutions || last_possible) {
         const Eigen::VectorXd full_d = dofs.Expand(hht.d());
+        // Hydroelastic force f = -M^Lh a - D^Lh v (paper eq. 46); F + f is eq. 47.
         const Eigen::VectorXd f_h = -(mx.cwiseProduct(hht.a()) + dx.cwiseProduct(hht.v()));
         const Eigen::VectorXd fh_full = dofs.Expand(f_h), fr_full = dofs.Expand(loads[s]);
         Eigen::Vector3d fr = Eigen::Vector3d::Zero(), fh = Eigen::Vector3d::Zero(), mr = fr, mh = fr;

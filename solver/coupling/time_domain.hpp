@@ -1,12 +1,14 @@
 /// \file time_domain.hpp
-/// \brief Time-domain hydroelastic response of the blade in a non-uniform wake (seed paper eqs.
-/// 45-47; FORMULATION.md 7.4, 8):
+/// \brief Time-domain hydroelastic response of the blade in a non-uniform wake (paper eqs. 34,
+/// 45-47; docs/theory.md 7.4, 8): the coupled equation of motion with the lumped matrices,
 /// \f[ (M + M^{Lh})\ddot u + (C_s + D^{Lh})\dot u + K_{eff}\,u = F(t) + F_c, \f]
 /// M^Lh, D^Lh the lumped added mass and hydrodynamic damping (hydro_matrices.hpp), K_eff the
 /// rotating stiffness with the mean-load prestress (rotation.hpp), F(t) the rigid-blade load of the
-/// unsteady BEM (one revolution, periodic, moved to the nodes by the consistent transfer), F_c the
-/// centrifugal load, C_s an optional Rayleigh structural damping. Integrated by HHT-alpha with the
-/// BEM step (or `substeps` HHT steps per BEM step, the load interpolated linearly and periodically).
+/// unsteady BEM (one revolution, periodic, moved to the nodes by the consistent transfer, not the
+/// paper's corner average), F_c the centrifugal load, C_s an optional Rayleigh structural damping
+/// in place of the paper's D of eq. 10 (its mass-proportional part a M is that D with
+/// d = a rho_s). Integrated by HHT-alpha with the BEM step (or `substeps` HHT steps per BEM step,
+/// the load interpolated linearly and periodically).
 ///
 /// Periodic state: the undamped wet modes would carry a start-up transient for ever, so the run
 /// starts from the periodic solution of the same equations computed harmonic by harmonic by mode

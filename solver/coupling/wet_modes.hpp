@@ -1,5 +1,5 @@
 /// \file wet_modes.hpp
-/// \brief Natural frequencies of the blade in water (seed paper eq. 48; FORMULATION.md 7.3):
+/// \brief Natural frequencies of the blade in water (paper eq. 48; docs/theory.md 7.3):
 /// \f[ [K_{eff} - \omega^2 (M + M^h)]\,\psi = 0, \f]
 /// damping neglected in the eigenproblem (as the paper does: no complex eigen-extraction), with
 /// K_eff = K + K_sigma - Omega^2 M_P of the rotating blade (rotation.hpp) or K at rest.

@@ -1,18 +1,19 @@
 /// \file wetted_surface.hpp
 /// \brief The BEM panels as the structure sees them: which structural nodes carry each panel, and
-/// the transformation T from structural nodal velocities to panel normal velocities (seed paper
-/// eqs. 30, 37; FORMULATION.md 7.1).
+/// the transformation T from structural nodal velocities to panel normal velocities (paper
+/// eqs. 29-30, 37; docs/theory.md 7.1).
 ///
 /// Panel i (one BEM unknown) with unit normal n_i (into the fluid), area S_i and corner nodes
 /// a_1..a_4: its elastic normal velocity is the average of the four corners' normal velocities,
 /// \f[ \sigma_{e,i} = \partial\varphi/\partial n_i = T_i\,\dot u
 ///     = \tfrac14 \sum_{c=1}^{4} n_i^T \dot u_{a_c} \f]
-/// (a collapsed edge repeats a node, which then carries 1/2). Rigid panels (hub, or panels whose
+/// (paper eq. 37, i.e. eq. 30 with the kinematic condition eq. 29 in its approximate form; a
+/// collapsed edge repeats a node, which then carries 1/2). Rigid panels (hub, or panels whose
 /// corners are not structural nodes) have T_i = 0: they stay in the integral equation but do not
 /// move. The force transfer is the transpose with the same weights (energy consistent): a panel
-/// force F_i goes to its corners as F_i / 4 each, so the nodal forces sum to sum_i F_i exactly and
-/// their moment about any point equals sum_i c_i x F_i with c_i = the corner average, i.e. the
-/// collocation point (load_transfer.hpp).
+/// force F_i goes to its corners as F_i / 4 each (as the paper distributes it for eq. 40), so the
+/// nodal forces sum to sum_i F_i exactly and their moment about any point equals sum_i c_i x F_i
+/// with c_i = the corner average, i.e. the collocation point (load_transfer.hpp).
 ///
 /// Node matching: the solid mesher places the outer corner nodes of the solid on the BEM nodes of
 /// the key blade with the same ids (solid_mesh.hpp). MakeWettedSurface checks that (distance below

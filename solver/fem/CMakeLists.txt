@@ -1,4 +1,5 @@
-# hf_fem: structural solver (solid elements, assembly, static, stress, modal, HHT-alpha).
+# hf_fem: structural solver (solid elements, assembly, static, stress, modal, HHT-alpha): the
+# structure of Young 2007, eq. 10 and sect. 2.4, 2.8 (docs/theory.md 5, 6, 8).
 add_library(hf_fem
   assembler.cpp
   box_mesh.cpp

@@ -1,5 +1,6 @@
 /// \file assembler.hpp
-/// \brief DOF map and sparse assembly of the solid model (FORMULATION.md 5, 6).
+/// \brief DOF map and sparse assembly of the solid model (docs/theory.md 5, 6): the global M, K
+/// and load vectors of the equation of motion of the blade, paper eq. 10 (Young 2007).
 ///
 /// Three DOFs per node (ux, uy, uz), node-major. Constrained (clamped) DOFs are eliminated: global
 /// matrices and vectors are over the free DOFs only, numbered in node order. A non-zero prescribed
@@ -74,21 +75,22 @@ class Assembler {
   /// Element DOF values gathered from a full (3 n_nodes) vector.
   Eigen::VectorXd Gather(int e, const Eigen::VectorXd& full) const;
 
-  /// K (free DOFs) [N/m].
+  /// K = sum_e int B^T E B dV (paper eq. 10; free DOFs) [N/m].
   SparseMatrix Stiffness() const;
-  /// Consistent mass M (free DOFs) [kg].
+  /// Consistent mass M = sum_e int rho_s N^T N dV (paper eq. 10; free DOFs) [kg].
   SparseMatrix Mass() const;
   /// Projected mass M_P = int rho N^T (I - e e^T) N dV; spin softening is -Omega^2 M_P [kg].
   SparseMatrix ProjectedMass(const Eigen::Vector3d& axis) const;
   /// Geometric stiffness K_sigma from the prestress at each element's StiffnessRule points [N/m].
   SparseMatrix GeometricStiffness(const std::vector<std::vector<Vector6d>>& prestress) const;
 
-  /// Centrifugal load (free DOFs) [N] for rotation omega [rad/s] about the axis through `origin`.
+  /// Centrifugal load F_c (paper eq. 10, sect. 2.4; free DOFs) [N] for rotation omega [rad/s]
+  /// about the axis through `origin`.
   Eigen::VectorXd CentrifugalLoad(double omega, const Eigen::Vector3d& axis,
                                   const Eigen::Vector3d& origin = Eigen::Vector3d::Zero()) const;
   /// Body load for a force per unit volume b [N/m^3] (free DOFs).
   Eigen::VectorXd BodyLoad(const Eigen::Vector3d& b) const;
-  /// Consistent surface loads (free DOFs) [N].
+  /// Consistent surface loads int N^T t dS (as paper eqs. 11-12; free DOFs) [N].
   Eigen::VectorXd FaceLoad(const std::vector<FaceTraction>& tractions) const;
   /// Load -K_fc u_c of prescribed values on the constrained DOFs (full vector u_prescribed; free
   /// entries ignored), free DOFs [N].

@@ -263,7 +263,7 @@ Status CholmodLlt::Factorize(const SparseMatrix& A, double min_rcond) {
   rcond_ = cholmod_rcond(impl_->factor, &impl_->common);
   if (!(rcond_ >= min_rcond)) {
     std::ostringstream os;
-    os << "CHOLMOD factorize: numerically singular matrix (min/max diag(L) = " << rcond_ << " < "
+    os << "CHOLMOD factorize: numerically singular matrix ((min/max diag(L))^2 = " << rcond_ << " < "
        << min_rcond << ")";
     return Status::Make(StatusCode::kSingular, os.str());
   }

@@ -1,7 +1,7 @@
 /// \file cholmod_llt.hpp
-/// \brief Thin wrapper around CHOLMOD's sparse Cholesky factorisation A = L L^T (STYLE.md
-/// convention 5): every CHOLMOD status is translated into an hf::Status, CHOLMOD's own printing is
-/// silenced, the symbolic analysis is done once per pattern and reused for new values.
+/// \brief Thin wrapper around CHOLMOD's sparse Cholesky factorisation A = L L^T
+/// (docs/conventions.md 9.4): every CHOLMOD status is translated into an hf::Status, CHOLMOD's own
+/// printing is silenced, the symbolic analysis is done once per pattern and reused for new values.
 #pragma once
 
 #include <Eigen/SparseCore>
@@ -37,7 +37,8 @@ class CholmodLlt {
   Status Analyze(const SparseMatrix& A);
   /// Numeric factorisation of A (same pattern as the last Analyze; analyses first if none).
   /// kNotPositiveDefinite when a pivot is not positive, with the failing column in the message;
-  /// kSingular when min diag(L) / max diag(L) < `min_rcond` (numerically singular).
+  /// kSingular when CHOLMOD's rcond = (min diag(L) / max diag(L))^2 < `min_rcond` (numerically
+  /// singular).
   Status Factorize(const SparseMatrix& A, double min_rcond = 1e-12);
   /// Analyze + Factorize.
   Status Compute(const SparseMatrix& A, double min_rcond = 1e-12) {
@@ -60,7 +61,8 @@ class CholmodLlt {
   double factor_flops() const;
   bool factorized() const;
   int rows() const { return n_; }
-  /// CHOLMOD's reciprocal condition estimate min diag(L) / max diag(L) of the last factorisation.
+  /// CHOLMOD's reciprocal condition estimate (min diag(L) / max diag(L))^2 of the last
+  /// factorisation (squared for L L^T).
   double rcond() const { return rcond_; }
 
  private:

@@ -1,5 +1,5 @@
 /// \file element.hpp
-/// \brief Element kernels of the solid elements (FORMULATION.md sections 5 and 6): stiffness,
+/// \brief Element kernels of the solid elements (docs/theory.md sections 5 and 6): stiffness,
 /// consistent mass, spin-softening mass, centrifugal, body and surface loads, geometric stiffness
 /// and stresses. The kernels know nothing of global DOFs (assembler.hpp does) nor of the material
 /// law (material.hpp).
@@ -50,7 +50,7 @@ const std::vector<QuadPoint>& StiffnessRule(Formulation f);
 /// 6-point triangle (degree 4) x 3 Gauss for Wedge15, 2x2x2 for Hex8/Hex8I, 3-point x 2 for Wedge6.
 const std::vector<QuadPoint>& MassRule(Formulation f);
 /// Stress sampling points: 2x2x2 Gauss (Barlow points) for bricks, 3-point triangle x 2 Gauss
-/// (zeta = +-1/sqrt 3) for wedges (FORMULATION.md 5.4). Ordered like the corners of Hex8/Wedge6.
+/// (zeta = +-1/sqrt 3) for wedges (docs/theory.md 5.4). Ordered like the corners of Hex8/Wedge6.
 const std::vector<Eigen::Vector3d>& StressPoints(Formulation f);
 
 /// Geometry at one natural point: N, physical gradients G (n x 3, G(a, i) = dN_a/dx_i), det J.
@@ -70,19 +70,22 @@ double ElementVolume(Formulation f, const Eigen::MatrixX3d& X);
 /// Strain-displacement matrix B (6 x 3n) from the physical gradients G (n x 3).
 Eigen::MatrixXd StrainDisplacement(const Eigen::MatrixXd& G);
 
-/// Stiffness \f$K_e = \int B^T D B\, dV\f$ (stiffness rule; Hex8I condensed) [N/m], 3n x 3n.
+/// Stiffness \f$K_e = \int B^T D B\, dV\f$ (paper eq. 10, whose [E] is D here; stiffness rule;
+/// Hex8I condensed) [N/m], 3n x 3n.
 Eigen::MatrixXd ElementStiffness(Formulation f, const Eigen::MatrixX3d& X, const Material& material);
 
-/// Consistent mass \f$M_e = \int \rho N^T N\, dV\f$ (mass rule) [kg], 3n x 3n.
+/// Consistent mass \f$M_e = \int \rho N^T N\, dV\f$ (paper eq. 10; mass rule) [kg], 3n x 3n.
 Eigen::MatrixXd ElementMass(Formulation f, const Eigen::MatrixX3d& X, const Material& material);
 
 /// Projected (spin-softening) mass \f$M_P = \int \rho N^T P N\, dV\f$, \f$P = I - e e^T\f$ [kg];
-/// the spin-softening stiffness is \f$-\Omega^2 M_P\f$ (FORMULATION.md 6). \param axis unit e.
+/// the spin-softening stiffness is \f$-\Omega^2 M_P\f$ (docs/theory.md 6; the displacement part
+/// of the centrifugal force of paper sect. 2.4). \param axis unit e.
 Eigen::MatrixXd ElementProjectedMass(Formulation f, const Eigen::MatrixX3d& X, const Material& material,
                                      const Eigen::Vector3d& axis);
 
 /// Centrifugal load \f$f_c = \int \rho \Omega^2 N^T P (X - X_0)\, dV\f$ [N] in the rotating frame,
-/// from the undeformed coordinates. \param omega Omega [rad/s]; \param axis unit shaft axis e;
+/// from the undeformed coordinates (the F_c of paper sect. 2.4 without its u part).
+/// \param omega Omega [rad/s]; \param axis unit shaft axis e;
 /// \param origin a point X_0 on the axis [m].
 Eigen::VectorXd ElementCentrifugalLoad(Formulation f, const Eigen::MatrixX3d& X, const Material& material,
                                        double omega, const Eigen::Vector3d& axis,
@@ -114,9 +117,10 @@ std::vector<int> FaceNodes(Formulation f, int face);
 using TractionFunction = std::function<Eigen::Vector3d(const Eigen::Vector3d& x, const Eigen::Vector3d& n)>;
 
 /// Consistent nodal load \f$f = \int_{face} N^T t\, dA\f$ [N] (3n vector, zero at nodes off the
-/// face). On a face the element's shape functions reduce to the face shape functions (8-node
-/// serendipity quad, 6-node triangle, 4-node quad, 3-node triangle), so these are the face
-/// shape-function loads. Rule: 3x3 Gauss on quads, 6-point (degree 4) triangle.
+/// face; the element form of paper eqs. 11-12). On a face the element's shape functions reduce to
+/// the face shape functions (8-node serendipity quad, 6-node triangle, 4-node quad, 3-node
+/// triangle), so these are the face shape-function loads. Rule: 3x3 Gauss on quads, 6-point
+/// (degree 4) triangle.
 Eigen::VectorXd ElementFaceLoad(Formulation f, const Eigen::MatrixX3d& X, int face,
                                 const TractionFunction& traction);
 

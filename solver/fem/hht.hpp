@@ -1,6 +1,7 @@
 /// \file hht.hpp
-/// \brief Hilber-Hughes-Taylor alpha integrator for \f$M\ddot u + C\dot u + K u = F(t)\f$
-/// (FORMULATION.md 8; Hilber, Hughes & Taylor 1977, doi:10.1002/eqe.4290050306; Hughes 2000 ch. 9).
+/// \brief Hilber-Hughes-Taylor alpha integrator for \f$M\ddot u + C\dot u + K u = F(t)\f$, the
+/// implicit scheme the paper applies to its eq. 45 (Young 2007, sect. 2.8; docs/theory.md 8;
+/// Hilber, Hughes & Taylor 1977, doi:10.1002/eqe.4290050306; Hughes 2000 ch. 9).
 ///
 /// Convention (Hughes): alpha in [-1/3, 0], gamma = 1/2 - alpha, beta = (1 - alpha)^2 / 4; other
 /// codes use alpha_f = -alpha. Equilibrium at t_{n+1+alpha} = t_n + (1 + alpha) dt:
@@ -27,7 +28,8 @@ struct HhtOptions {
 };
 
 /// HHT-alpha integrator over the free DOFs. M and C may carry extra diagonal terms (added mass,
-/// hydrodynamic damping): M_total = M + diag(m_extra), C_total = C + diag(c_extra).
+/// hydrodynamic damping): M_total = M + diag(m_extra), C_total = C + diag(c_extra), i.e. the
+/// M + M^Lh and D + D^Lh of paper eq. 45.
 class HhtIntegrator {
  public:
   /// \param M mass [kg] (SPD with the extra terms), C damping [N s/m] (may be 0 x 0 = none),

@@ -1,6 +1,7 @@
 /// \file material.hpp
 /// \brief Constitutive models of the structural solver, kept apart from the elements
-/// (STYLE.md convention 7): an element only asks for the 6x6 elasticity matrix and the density.
+/// (docs/conventions.md 9.5): an element only asks for the 6x6 elasticity matrix (the [E] of
+/// paper eq. 10) and the density.
 #pragma once
 
 #include <Eigen/Core>

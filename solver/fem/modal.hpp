@@ -1,6 +1,6 @@
 /// \file modal.hpp
 /// \brief Natural frequencies and modes \f$K\psi = \lambda M\psi\f$, \f$\lambda = \omega^2\f$
-/// (FORMULATION.md 7.3), shift-and-invert Lanczos (Spectra) with a CHOLMOD factor of K - sigma M.
+/// (docs/theory.md 7.3), shift-and-invert Lanczos (Spectra) with a CHOLMOD factor of K - sigma M.
 /// The shift must lie below the lowest eigenvalue so that K - sigma M is SPD.
 ///
 /// SolveModal runs the shift-invert iteration in the symmetric standard form of the factor,
@@ -57,8 +57,8 @@ class CholmodShiftInvertOp {
 ///   mu = 1 / (lambda - sigma)); one back solve, one M product and one forward solve per step and
 ///   no M-inner products (measured 2-3x faster).
 /// - kGeneralizedShiftInvert: Spectra's SymGEigsShiftSolver in ShiftInvert mode with the
-///   CHOLMOD-backed CholmodShiftInvertOp and an M product operator (FORMULATION.md 7.3); kept as the
-///   reference implementation and checked against the default in the tests.
+///   CHOLMOD-backed CholmodShiftInvertOp and an M product operator (docs/theory.md 7.3); kept as
+///   the reference implementation and checked against the default in the tests.
 enum class ModalMethod { kStandardForm, kGeneralizedShiftInvert };
 
 struct ModalOptions {

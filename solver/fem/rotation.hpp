@@ -1,11 +1,13 @@
 /// \file rotation.hpp
-/// \brief Blade rotating about the shaft axis, in the blade-fixed frame (FORMULATION.md 6):
-/// centrifugal prestress, spin softening and stress stiffening, and Campbell sweeps over rpm.
+/// \brief Blade rotating about the shaft axis, in the blade-fixed frame (docs/theory.md 6; the
+/// centrifugal force of paper sect. 2.4): centrifugal prestress, spin softening and stress
+/// stiffening, and Campbell sweeps over rpm.
 ///
 /// With \f$\Omega = \Omega e\f$ (e the unit shaft axis, origin X_0 on the axis) and
 /// \f$P = I - e e^T\f$:
 /// - centrifugal body force \f$b = \rho\Omega^2 P (X - X_0)\f$ from the undeformed coordinates,
-///   consistent load \f$f_c = \int \rho\Omega^2 N^T P (X - X_0)\, dV\f$ [N];
+///   consistent load \f$f_c = \int \rho\Omega^2 N^T P (X - X_0)\, dV\f$ [N] (with the spin
+///   softening below, the paper's \f$F_c = -m\Omega\times[\Omega\times(x + u)]\f$, sect. 2.4);
 /// - spin softening \f$K_\Omega = -\Omega^2 M_P\f$, \f$M_P = \int \rho N^T P N\, dV\f$ [N/m] (the
 ///   displacement-dependent part \f$\rho\Omega^2 P u\f$ of the body force moved to the left side);
 /// - static prestress: \f$(K - \Omega^2 M_P) u_0 = f_c + f_{extra}\f$, \f$\sigma^0 = D B u_0\f$ at
@@ -16,11 +18,12 @@
 /// - modal problem at rpm n: \f$[K + K_\sigma(\sigma^0) - \Omega^2 M_P]\psi = \omega^2 M \psi\f$.
 ///
 /// **Coriolis (gyroscopic) terms \f$G = 2\int\rho N^T[\Omega\times]N\, dV\f$ are neglected**, as in
-/// the seed paper (sect. 2.3) and FORMULATION.md 6: the problem stays real symmetric. This is the
-/// usual approximation for slowly rotating blades; the frequencies are those of the rotating frame.
+/// the paper (Young 2007, sect. 2.4) and docs/theory.md 6: the problem stays real symmetric. This
+/// is the usual approximation for slowly rotating blades; the frequencies are those of the
+/// rotating frame.
 ///
-/// Check (VALIDATION.md S6): a uniform slender cantilever rotating about an axis through its root,
-/// perpendicular to it, follows Southwell's \f$\omega^2 = \omega_0^2 + a\Omega^2\f$ with
+/// Check (docs/validation.md S6): a uniform slender cantilever rotating about an axis through its
+/// root, perpendicular to it, follows Southwell's \f$\omega^2 = \omega_0^2 + a\Omega^2\f$ with
 /// a = 1.192 for the first flapwise mode (motion along e: no spin softening) and a = 0.192 for the
 /// first lead-lag mode (motion in the plane of rotation: stiffening 1.192 minus spin softening 1).
 #pragma once

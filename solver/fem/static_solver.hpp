@@ -1,5 +1,5 @@
 /// \file static_solver.hpp
-/// \brief Linear static solution K u = f with CHOLMOD (FORMULATION.md 5, 6).
+/// \brief Linear static solution K u = f with CHOLMOD (docs/theory.md 5, 6).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 /// \file stress.hpp
-/// \brief Stress recovery (FORMULATION.md 5.4): sigma = D B u at the sampling points, extrapolated
+/// \brief Stress recovery (docs/theory.md 5.4): sigma = D B u at the sampling points, extrapolated
 /// to the nodes and averaged component-wise at shared nodes; von Mises and principal stresses.
 #pragma once
 

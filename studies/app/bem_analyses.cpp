@@ -68,7 +68,7 @@ Status OpenWaterAnalysis(AnalysisContext& ctx) {
   const double diameter = c.propeller->diameter;
   const auto t0 = std::chrono::steady_clock::now();
 
-  // The mesh the BEM solves on: the case's panel mesh, its wake re-panelled (FORMULATION 2.3).
+  // The mesh the BEM solves on: the case's panel mesh, its wake re-panelled (docs/theory.md 2.3).
   PanelMesh repanelled;
   const PanelMesh* mesh = &ctx.meshes.panels;
   if (c.bem.repanel_wake) {

@@ -1,5 +1,5 @@
 /// \file bem_analyses.hpp
-/// \brief The hydrodynamic analyses of `hydroflex run` (issue 4): open_water.
+/// \brief The hydrodynamic analyses of `hydroflex run`: open_water.
 ///
 /// open_water: the steady key-blade Morino BEM (solver/bem/steady_solver.hpp) of the case's propeller
 /// panel mesh (wake re-panelled when bem.repanel_wake) at every flow.advance_ratios J, with one

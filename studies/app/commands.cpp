@@ -232,7 +232,8 @@ CaseMeshes BuildCaseMeshes(const RunConfig& config) {
 }
 
 const std::map<std::string, AnalysisFunction>& Analyses() {
-  // Later issues fill in the other entries (modal: solver/fem, open_water: solver/bem, ...).
+  // Every known analysis name starts as nullptr (valid, not implemented); the implemented ones
+  // are bound below (modal: solver/fem, open_water: solver/bem, ...).
   static const std::map<std::string, AnalysisFunction> table = [] {
     std::map<std::string, AnalysisFunction> t;
     for (const std::string& name : AnalysisNames()) t[name] = nullptr;

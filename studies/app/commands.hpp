@@ -1,9 +1,10 @@
 /// \file commands.hpp
-/// \brief The subcommands of the hydroflex executable (DESIGN.md, "The command line and what a run
-/// leaves behind"): run, check, schema.
+/// \brief The subcommands of the hydroflex executable: run, check, schema (docs/conventions.md 7,
+/// run folders and summary.json).
 ///
-/// Exit codes: 0 success, 2 invalid input (message on stderr, nothing written), 3 numerical failure
-/// (summary.json written with the failure's status name), 1 anything else.
+/// Exit codes (docs/conventions.md 8): 0 success, 2 invalid input (message on stderr, nothing
+/// written), 3 numerical failure (summary.json written with the failure's status name), 1 anything
+/// else.
 ///
 /// `run` validates the case completely and builds both meshes *before* it creates the output
 /// folder, so an invalid case leaves no trace. Analyses plug into a dispatch table (Analyses());

@@ -1,5 +1,5 @@
 /// \file coupling_analyses.hpp
-/// \brief The coupled analyses of `hydroflex run` (issue 5): hydroelastic (steady).
+/// \brief The coupled analyses of `hydroflex run`: hydroelastic (steady).
 ///
 /// hydroelastic: solver/coupling/propeller_hydroelastic.hpp at flow.advance_ratio and flow.rpm:
 /// rigid-blade BEM, lumped added mass and damping, static response to the BEM pressure and friction

@@ -1,5 +1,5 @@
 /// \file fem_analyses.hpp
-/// \brief The structural analyses of `hydroflex run` (issue 3): static, modal and campbell.
+/// \brief The structural analyses of `hydroflex run`: static, modal and campbell.
 ///
 /// - static: (K - Omega^2 M_P) u = f_c(Omega) + f_p, with the centrifugal load of flow.rpm and the
 ///   uniform face pressure loads.face_pressure; nodal stresses (extrapolated from the 2x2x2 Gauss

@@ -1,11 +1,12 @@
 /// \file main.cpp
-/// \brief The hydroflex command line (DESIGN.md, "The command line and what a run leaves behind").
+/// \brief The hydroflex command line (docs/conventions.md 7 for what a run leaves behind, 8 for
+/// the exit codes).
 ///
 /// Sample runs:
 ///   hydroflex run studies/cases/dtmb4119.yaml --out /tmp/dtmb4119
 ///   hydroflex run studies/frequency_avoidance.yaml --out results/frequency_avoidance [--resume]
 ///   hydroflex check studies/cases/elliptic_hydrofoil.yaml
-///   hydroflex schema --markdown > docs/config.md
+///   hydroflex schema --markdown > docs/config.md   (the key reference shipped in docs/)
 ///   hydroflex --version
 #include <CLI/CLI.hpp>
 

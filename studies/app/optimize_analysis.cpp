@@ -274,7 +274,7 @@ std::map<std::string, std::vector<RecordedEvaluation>> ReadRecords(const std::fi
 
 // --- results -------------------------------------------------------------------------------------------
 
-/// Separation of every mode in range from every order (the final check of issue 7).
+/// Separation of every mode in range from every order (the final check of the optimisation).
 /// A mode in the excitation range is clear when its separation is at least the margin (the
 /// constraints carry a guard of the feasibility tolerance, so an accepted design meets it fully).
 Json SeparationJson(const FrequencyWindowSetup& w, const Eigen::VectorXd& f, double margin, bool* all_clear) {

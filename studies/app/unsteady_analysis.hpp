@@ -1,5 +1,5 @@
 /// \file unsteady_analysis.hpp
-/// \brief `analysis: unsteady` of `hydroflex run` (issue 6): the rigid propeller in the effective
+/// \brief `analysis: unsteady` of `hydroflex run`: the rigid propeller in the effective
 /// wake flow.wake_file (uniform when absent) at flow.advance_ratio, by the unsteady key-blade BEM
 /// (solver/bem/unsteady_solver.hpp) with unsteady.step_deg blade-angle steps, run until the key
 /// blade's K_T repeats to unsteady.periodic_tolerance. Writes

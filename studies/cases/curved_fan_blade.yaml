@@ -1,8 +1,8 @@
-# Cylindrically curved cantilever plate ("fan blade"): VALIDATION.md case S4, Olson & Lindberg (1968).
+# Cylindrically curved cantilever plate ("fan blade"): docs/validation.md case S4, Olson & Lindberg (1968).
 # Purpose : dry modes of a curved plate clamped along one curved edge, against the measured
 #           frequencies 86.6, 135.5, 258.9, 350.6, 395.2, 531.1, 743.2 Hz (each within 5 %, in the
 #           measured order).
-# Data    : ../shared/data/plate_vibration/olson_lindberg_1968_curved_fan_blade.yaml (from Elmer's
+# Data    : studies/data/plate_vibration/olson_lindberg_1968_curved_fan_blade.yaml (from Elmer's
 #           Shell_Eigenanalysis_Cylinder test): radius of curvature R = 0.6096 m, curved-side arc
 #           length 0.3048 m (opening angle 0.5 rad), straight generators 0.3048 m long, thickness
 #           0.003048 m; steel E = 206.84 GPa, nu = 0.3, rho = 7747.73 kg/m^3.

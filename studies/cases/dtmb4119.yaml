@@ -2,7 +2,7 @@
 # Purpose : the default shipped case; builds the BEM panel mesh (blade + helical wake) and the
 #           one-layer Hex20R/Wedge15 solid mesh and reports counts, blade volume (panels vs solid),
 #           expanded area ratio (about 0.60) and the worst element Jacobian.
-# Data    : the 10-station table of ../shared/data/dtmb4119/geometry_10stations.csv (OpenProp
+# Data    : the 10-station table of studies/data/dtmb4119/geometry_10stations.csv (OpenProp
 #           Prop4119 example, Zhu et al. arXiv:2104.13363 Table 2 and PROPAN P4119.DAT agree digit
 #           for digit), copied inline below. D = 0.3048 m (1 ft), Z = 3, r_h/R = 0.2, no skew, no
 #           rake, NACA 66 (TMB modified) thickness with the NACA a = 0.8 mean line. The tip chord is

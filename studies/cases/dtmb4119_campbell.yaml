@@ -2,7 +2,7 @@
 # Purpose : frequencies of the rotating blade (centrifugal stiffening and spin softening, Coriolis
 #           neglected) against the shaft orders k n and blade-rate orders k Z n, with a 10 % margin band.
 #           The stiff model blade sits far above the low orders (its first wet mode, ~700 Hz, meets
-#           order 35 near 1200 rpm); lower E (VALIDATION C4) brings a mode down to a low shaft
+#           order 35 near 1200 rpm); lower E (docs/validation.md C4) brings a mode down to a low shaft
 #           harmonic. Wet curves: lumped BEM added mass of the undeformed blade (key blade, all blades
 #           in phase, frozen wake: independent of rpm), on the same rotating stiffness.
 # Data    : geometry as studies/cases/dtmb4119.yaml; aluminium assumed (E 75 GPa, nu 0.33, rho 2800).

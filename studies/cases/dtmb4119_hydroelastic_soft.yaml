@@ -1,10 +1,10 @@
-# DTMB 4119 hydroelastic (steady), soft blade E = 15 GPa: VALIDATION.md C3/C4 and issue 5.
+# DTMB 4119 hydroelastic (steady), soft blade E = 15 GPa: docs/validation.md C3/C4.
 # Purpose : rigid vs deformed blade at the design point, lumped added mass and damping of the BEM
-#           (seed paper eqs. 35-44), dry and wet modes of the rotating blade with their ratios
+#           (Young (2007) eqs. 35-44), dry and wet modes of the rotating blade with their ratios
 #           (the paper reports about 50 % frequency reduction in water for a similar three-bladed
 #           propeller, DTMB 4148), max stresses with their location.
-# Data    : geometry of ../shared/data/dtmb4119 (as dtmb4119_open_water.yaml); model-scale aluminium
-#           E = 75 GPa, nu = 0.33, rho_s = 2800 kg/m^3 (issue 5), D = 0.3048 m, 1050 rpm, J = 0.833
+# Data    : geometry of studies/data/dtmb4119 (as dtmb4119_open_water.yaml); model-scale aluminium
+#           E = 75 GPa, nu = 0.33, rho_s = 2800 kg/m^3 (Young 2007, sect. 5), D = 0.3048 m, 1050 rpm, J = 0.833
 #           (V_A = 4.44 m/s). For the soft blade of case C4 set material.youngs_modulus: 15.0e9
 #           (dtmb4119_hydroelastic_soft.yaml).
 # Assumptions: all blades vibrate in phase (key-blade added mass), frozen elastic wake (apparent

@@ -1,7 +1,7 @@
 # DTMB 4119 in air: dry natural frequencies of one blade clamped at the root.
 # Purpose : modal analysis of the benchmark propeller (dry modes; later issues add the wet modes with
 #           the BEM added mass and the Campbell diagram).
-# Data    : geometry as studies/cases/dtmb4119.yaml (../shared/data/dtmb4119/geometry_10stations.csv);
+# Data    : geometry as studies/cases/dtmb4119.yaml (studies/data/dtmb4119/geometry_10stations.csv);
 #           the model material is not published with the geometry: aluminium is assumed,
 #           E = 75 GPa, nu = 0.33, rho = 2800 kg/m^3.
 # Mesh    : NC x MR = 40 x 15 panels, i.e. NC/2 x MR = 20 x 15 Hex20R/Wedge15 elements, one layer.

@@ -1,4 +1,4 @@
-# DTMB 4119 open water: K_T, K_Q and efficiency by the steady BEM (issue 4, VALIDATION H6).
+# DTMB 4119 open water: K_T, K_Q and efficiency by the steady BEM (docs/validation.md H6).
 # Purpose : the steady key-blade Morino panel method (iterative pressure Kutta, constant C_f friction
 #           correction) at the seven advance ratios of the PROPAN comparison; writes the open-water
 #           table and plot (the PROPAN numerical curve overlaid), the radial circulation, chordwise
@@ -6,8 +6,8 @@
 #           on a paneled hub (key sectors sharing the blade root nodes), as in PROPAN; the forces
 #           are the blades' (compare with PROPAN's blade KTP/KQP columns).
 # Data    : geometry as studies/cases/dtmb4119.yaml (10-station table of
-#           ../shared/data/dtmb4119/geometry_10stations.csv); reference: PROPAN2020 inviscid panel
-#           results ../shared/data/dtmb4119/open_water_propan_inviscid_panel.csv (numerical, not
+#           studies/data/dtmb4119/geometry_10stations.csv); reference: PROPAN2020 inviscid panel
+#           results studies/data/dtmb4119/open_water_propan_inviscid_panel.csv (numerical, not
 #           experiment; its J = 1.0 point did not meet PROPAN's Kutta tolerance).
 # Mesh    : NC x MR = 40 x 20 (cosine chordwise, half-cosine towards the tip), geometric-pitch
 #           helical wake of 3 revolutions, re-panelled by the solver (bem.repanel_wake).
@@ -52,4 +52,4 @@ bem:
   repanel_wake: true
 output:
   cp_radii: [0.3, 0.7, 0.9]
-  reference_csv: ../../../shared/data/dtmb4119/open_water_propan_inviscid_panel.csv
+  reference_csv: ../data/dtmb4119/open_water_propan_inviscid_panel.csv

@@ -1,9 +1,9 @@
-# DTMB 4119, rigid blades, in the representative single-screw wake (studies/cases/wakes/single_screw.csv): VALIDATION.md H7 and issue 6.
+# DTMB 4119, rigid blades, in the representative single-screw wake (studies/cases/wakes/single_screw.csv): docs/validation.md H7.
 # Purpose : unsteady key-blade BEM (6 deg steps, wake panels of one step, pressure Kutta at every
 #           step, second-order dphi/dt), run until K_T repeats to 1e-5; per-blade and bearing force
 #           coefficients vs blade angle and their harmonics (a single blade sees every shaft order of
 #           the wake, the propeller only multiples of Z = 3).
-# Data    : geometry of ../shared/data/dtmb4119; the wake is representative, not measured (see its
+# Data    : geometry of studies/data/dtmb4119; the wake is representative, not measured (see its
 #           file header); J = 0.833 on the wake's reference speed (J n D), 1000 kg/m^3.
 # Sample run:
 #   hydroflex run studies/cases/dtmb4119_single_screw.yaml --out results/dtmb4119_single_screw

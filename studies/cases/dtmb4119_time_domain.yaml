@@ -1,7 +1,7 @@
-# DTMB 4119 time-domain hydroelastic response: aluminium blade (E 75 GPa) in the representative 3-cycle wake: its first wet mode lies ~40 shaft orders up, so the elastic and rigid force harmonics differ little (VALIDATION C4, stiff side).
+# DTMB 4119 time-domain hydroelastic response: aluminium blade (E 75 GPa) in the representative 3-cycle wake: its first wet mode lies ~40 shaft orders up, so the elastic and rigid force harmonics differ little (docs/validation.md C4, stiff side).
 # Method  : steady hydroelastic analysis (as dtmb4119_hydroelastic.yaml), then the unsteady rigid-blade
 #           BEM in the wake (6 deg steps) gives F(t); (M + M^Lh) u'' + D^Lh u' + K_eff u = F(t) + F_c
-#           by HHT-alpha from the periodic harmonic start (seed paper eqs. 45-47).
+#           by HHT-alpha from the periodic harmonic start (Young (2007) eqs. 45-47).
 # Outputs : time_domain.csv/png (tip displacement, stress history, K_T rigid vs elastic),
 #           time_domain_harmonics.csv, summary.json "time_domain".
 # Sample run:

@@ -1,7 +1,7 @@
-# DTMB 4119 time-domain hydroelastic response: a very soft blade (E 0.83 GPa, chosen so that the first wet mode lies about 6 % above the 4th shaft harmonic at 1050 rpm: f ~ sqrt(E) from 706 Hz at 75 GPa) in the representative single-screw wake: the 4th harmonic of the tip displacement and of the force is amplified and the tip oscillates 4 times a revolution (VALIDATION C4; the issue's 15 GPa puts the mode at 18 shaft orders, where this wake has no content).
+# DTMB 4119 time-domain hydroelastic response: a very soft blade (E 0.83 GPa, chosen so that the first wet mode lies about 6 % above the 4th shaft harmonic at 1050 rpm: f ~ sqrt(E) from 706 Hz at 75 GPa) in the representative single-screw wake: the 4th harmonic of the tip displacement and of the force is amplified and the tip oscillates 4 times a revolution (docs/validation.md C4; the issue's 15 GPa puts the mode at 18 shaft orders, where this wake has no content).
 # Method  : steady hydroelastic analysis (as dtmb4119_hydroelastic.yaml), then the unsteady rigid-blade
 #           BEM in the wake (6 deg steps) gives F(t); (M + M^Lh) u'' + D^Lh u' + K_eff u = F(t) + F_c
-#           by HHT-alpha from the periodic harmonic start (seed paper eqs. 45-47).
+#           by HHT-alpha from the periodic harmonic start (Young (2007) eqs. 45-47).
 # Outputs : time_domain.csv/png (tip displacement, stress history, K_T rigid vs elastic),
 #           time_domain_harmonics.csv, summary.json "time_domain".
 # Sample run:

@@ -1,8 +1,8 @@
-# Cantilever hydrofoil in air: VALIDATION.md case S3.
+# Cantilever hydrofoil in air: docs/validation.md case S3.
 # Purpose : dry bending frequencies of a clamped rectangular foil with an elliptic section, against
-#           the Timoshenko-beam values of the seed paper (eq. 51): 17.73 Hz and 111.06 Hz for bending
+#           the Timoshenko-beam values of the Young (2007) (eq. 51): 17.73 Hz and 111.06 Hz for bending
 #           modes 1 and 2 (within 3 %). In water it becomes case C1 (wet/dry ratio 0.350).
-# Data    : ../shared/VALIDATION.md S3: span 0.5 m, chord 0.125 m, maximum thickness 0.00625 m
+# Data    : Young (2007) sect. 4.2 (docs/validation.md S3): span 0.5 m, chord 0.125 m, maximum thickness 0.00625 m
 #           (t/c = 0.05), elliptic section, no camber, no twist; rho_s = 2800 kg/m^3, E = 72 GPa,
 #           nu = 0.3.
 # Sample run:

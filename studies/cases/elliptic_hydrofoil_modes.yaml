@@ -1,8 +1,8 @@
-# Cantilever hydrofoil in air and in water: VALIDATION.md cases S3 (dry) and C1 (wet).
+# Cantilever hydrofoil in air and in water: docs/validation.md cases S3 (dry) and C1 (wet).
 # Purpose : dry bending frequencies of a clamped rectangular foil with an elliptic section, against
-#           the Timoshenko-beam values of the seed paper (eq. 51): 17.73 Hz and 111.06 Hz for bending
+#           the Timoshenko-beam values of the Young (2007) (eq. 51): 17.73 Hz and 111.06 Hz for bending
 #           modes 1 and 2 (within 3 %). In water it becomes case C1 (wet/dry ratio 0.350).
-# Data    : ../shared/VALIDATION.md S3: span 0.5 m, chord 0.125 m, maximum thickness 0.00625 m
+# Data    : Young (2007) sect. 4.2 (docs/validation.md S3): span 0.5 m, chord 0.125 m, maximum thickness 0.00625 m
 #           (t/c = 0.05), elliptic section, no camber, no twist; rho_s = 2800 kg/m^3, E = 72 GPa,
 #           nu = 0.3. Water rho = 1000 kg/m^3: paper eq. 52 with the 2-D added mass pi rho a^2 gives
 #           6.21 Hz and 38.92 Hz, wet/dry 0.350 (C1: within 5 %, ratio within 0.03).

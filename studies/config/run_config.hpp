@@ -108,7 +108,7 @@ struct CouplingConfig {
   double relaxation = 1.0;              ///< under-relaxation of the displacement, (0, 1]
   int max_iterations = 30;              ///< [1, 200]
   /// Panel forces to nodes: "consistent" (element face shape functions) or "corner" (F/4 per
-  /// corner, the seed paper's).
+  /// corner, the paper's, Young 2007).
   std::string load_transfer = "consistent";
   /// hydroelastic: also the time-domain response in flow.wake_file (unsteady BEM + HHT-alpha).
   bool time_domain = false;

@@ -1,5 +1,5 @@
 /// \file schema.hpp
-/// \brief The one table of every key a hydroflex case file may hold (STYLE.md convention 13).
+/// \brief The one table of every key a hydroflex case file may hold (docs/conventions.md 9.6).
 ///
 /// Each key has a dotted path ("mesh.fe.layers"), a type, a default, units, an allowed range and a
 /// one-line description. The loader (load.hpp) walks a YAML document against this table: a key not in

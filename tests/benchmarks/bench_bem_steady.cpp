@@ -1,4 +1,4 @@
-// Full steady solve of DTMB 4119 (issue 4 budgets: 40x20 < 0.2 s, 60x30 < 0.7 s, 80x40 < 2.5 s and
+// Full steady solve of DTMB 4119 (budgets: 40x20 < 0.2 s, 60x30 < 0.7 s, 80x40 < 2.5 s and
 // < 900 MB, one thread): key-blade influence of 3 blades + wakes, LU, Morino start + pressure
 // Kutta, forces at J = 0.833, with the hub (8 x 8 x 8 sector panels, MeshOptions defaults); the last
 // case is the root-cap mesh of the verification tests. Run with OMP_NUM_THREADS=1. Peak RSS is
@@ -21,7 +21,7 @@ void BM_SteadySolve4119(benchmark::State& state) {
   o.chordwise_panels = nc;
   o.spanwise_panels = mr;
   o.spanwise_spacing = hf::Spacing::kHalfCosineTip;
-  o.hub.enabled = state.range(2) != 0;  // issue 4: the budgets are for the solve with hub
+  o.hub.enabled = state.range(2) != 0;  // the budgets are for the solve with hub
   o.root_cap = !o.hub.enabled;
   o.wake.revolutions = 3.0;
   o.wake.panel_angle_deg = 6.0;  // as the verification test (re-panelled below anyway)

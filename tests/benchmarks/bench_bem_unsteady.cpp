@@ -1,4 +1,4 @@
-// Unsteady BEM budgets of issue 6 (Release, one core: run with OMP_NUM_THREADS=1):
+// Unsteady BEM budgets (Release, one core: run with OMP_NUM_THREADS=1):
 // - BM_Unsteady4119/40/20/6: DTMB 4119, 3 blades, 40 x 20 panels with hub, 6 deg steps, exactly 4
 //   revolutions in the representative 3-cycle wake (set-up + stepping); budget < 5 s;
 // - BM_Unsteady4119/80/40/5: 80 x 40 panels, 5 deg steps, 1 revolution after the steady start:

@@ -1,4 +1,4 @@
-// Coupling budgets of issue 5 (Release, one core: run with OMP_NUM_THREADS=1):
+// Coupling budgets (Release, one core: run with OMP_NUM_THREADS=1):
 // - BM_LumpedAddedMassAndDamping4119: lumped added mass and damping of DTMB 4119 at 40x20 panels
 //   (with hub) beyond the BEM solve: C = A^-1 B from the steady solver's LU, the velocity matrices
 //   A_xi, B_xi and the surface-gradient term of QC, and the HRZ lumping; budget < 2 s;

@@ -1,4 +1,4 @@
-// Google Benchmark of the structural modal pipeline, phase by phase (issue 3 performance target:
+// Google Benchmark of the structural modal pipeline, phase by phase (performance target:
 // the 10 lowest modes of a ~15,000-DOF one-layer Hex20R blade mesh in under 0.5 s on one core and
 // of a ~60,000-DOF mesh in under 3 s, assembly reported separately, peak memory reported).
 //

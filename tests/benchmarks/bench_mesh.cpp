@@ -1,4 +1,4 @@
-// Mesh generation benchmarks (issue 2 budget: both meshes of DTMB 4119 at NC = 60, MR = 30 in
+// Mesh generation benchmarks (budget: both meshes of DTMB 4119 at NC = 60, MR = 30 in
 // under 50 ms). Run: build/tests/benchmarks/bench_mesh
 #include <benchmark/benchmark.h>
 

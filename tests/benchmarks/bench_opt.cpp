@@ -1,4 +1,4 @@
-// Optimisation budgets of issue 7 (Release; run with OMP_NUM_THREADS=1 for the one-core figures):
+// Optimisation budgets (Release; run with OMP_NUM_THREADS=1 for the one-core figures):
 // - BM_DesignEvaluation: one design evaluation of the frequency-avoidance study at its demo
 //   resolution (DTMB 4119-based polymer blade, 40 x 20 panels with hub, 400 solid elements):
 //   geometry and both meshes, steady BEM on the rigid blade (pressure Kutta to 1e-8), lumped added

@@ -5,7 +5,7 @@
 namespace hf::test {
 
 PropellerParams Dtmb4119(double tip_cut, DistributionKind kind) {
-  const CsvTable t = ReadCsv(SharedData("dtmb4119/geometry_10stations.csv"));
+  const CsvTable t = ReadCsv(StudiesData("dtmb4119/geometry_10stations.csv"));
   const auto r = t.Numbers("r_R");
   PropellerParams p;
   p.name = "dtmb4119";

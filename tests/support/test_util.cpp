@@ -9,8 +9,8 @@
 
 namespace hf::test {
 
-std::filesystem::path SharedData(const std::string& relative) {
-  return std::filesystem::path(HF_SHARED_DATA_DIR) / relative;
+std::filesystem::path StudiesData(const std::string& relative) {
+  return std::filesystem::path(HF_STUDIES_DATA_DIR) / relative;
 }
 std::filesystem::path CaseFile(const std::string& name) {
   return std::filesystem::path(HF_CASES_DIR) / name;

@@ -8,11 +8,11 @@
 
 namespace hf::test {
 
-/// Path of a file in ../shared/data (the validation data beside the project root).
-std::filesystem::path SharedData(const std::string& relative);
+/// Path of a shipped data file in studies/data (geometry tables and reference curves of the cases).
+std::filesystem::path StudiesData(const std::string& relative);
 /// Path of a shipped case in studies/cases.
 std::filesystem::path CaseFile(const std::string& name);
-/// Path of a fixture in tests/data.
+/// Path of a fixture or a test-only reference in tests/data.
 std::filesystem::path TestData(const std::string& name);
 
 /// |a - b| / max(|b|, tiny).

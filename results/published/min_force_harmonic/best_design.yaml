@@ -55,7 +55,7 @@ flow:
   rpm: 1050
   advance_ratios: [0.5, 0.6, 0.7, 0.833, 0.9, 1, 1.1]
   advance_ratio: 0.833
-  wake_file: /work/main/studies/cases/wakes/dtmb4119_3cycle.csv
+  wake_file: ../../../studies/cases/wakes/dtmb4119_3cycle.csv
   density: 1000.0
 loads:
   face_pressure: 0

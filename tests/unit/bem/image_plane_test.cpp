@@ -133,8 +133,8 @@ HemiRun Hemisphere(int n) {
 
 // Exact: body + image = a sphere translating along x (or z), parallel to the wall, so the real
 // half has m = 0.5 rho V_h (Lamb's sphere, split evenly by symmetry). Gates: within 1 % at ~1000
-// panels (as VALIDATION H4 for the sphere), error decreasing monotonically over 300 / 972 / 2352
-// panels, observed order >= 1.5 (the full sphere converges at ~2, FORMULATION 1.6-7).
+// panels (as docs/validation.md H4 for the sphere), error decreasing monotonically over 300 / 972 / 2352
+// panels, observed order >= 1.5 (the full sphere converges at ~2, docs/theory.md 1.6-7).
 TEST(ImagePlane, HemisphereOnTheWallHasHalfTheSphereAddedMass) {
   std::vector<HemiRun> runs;
   for (int n : {10, 18, 28}) runs.push_back(Hemisphere(n));
@@ -157,7 +157,7 @@ TEST(ImagePlane, HemisphereOnTheWallHasHalfTheSphereAddedMass) {
       EXPECT_GT(oz, 1.5) << r.panels;
     }
     std::printf("\n");
-    EXPECT_LT(r.kx, 0.5);  // from below, as the sphere (chordal panels, FORMULATION 1.6-7)
+    EXPECT_LT(r.kx, 0.5);  // from below, as the sphere (chordal panels, docs/theory.md 1.6-7)
     EXPECT_LT(r.kz, 0.5);
   }
   EXPECT_NEAR(runs[1].kx, 0.5, 0.005);  // 1 % of 0.5 at 972 panels
@@ -173,7 +173,7 @@ TEST(ImagePlane, HemisphereOnTheWallHasHalfTheSphereAddedMass) {
 // symmetric about y = 0, so for the symmetric data sigma = n_x the image system is exactly the
 // full-sphere system folded onto its upper half: the potentials agree to round-off (bound 1e-10
 // a), far below the 1e-2 discretisation level. Against the exact sphere: max |phi + (a/2) cos
-// theta| <= 1.3e-3 a x 1.1 at 432 hemisphere panels = 864 sphere panels (FORMULATION 1.6-6), and
+// theta| <= 1.3e-3 a x 1.1 at 432 hemisphere panels = 864 sphere panels (docs/theory.md 1.6-6), and
 // the field potential -(a^3/2) x / r^3 within 1 % of its magnitude at r >= 1.5 a.
 TEST(ImagePlane, HemispherePotentialEqualsTheFullSphere) {
   const int n = 12;
@@ -215,7 +215,7 @@ TEST(ImagePlane, HemispherePotentialEqualsTheFullSphere) {
               wall.size(), diff_panels, diff_field, err_exact, err_field);
   EXPECT_LT(diff_panels, 1e-10);  // folded system = full system (round-off)
   EXPECT_LT(diff_field, 1e-10);
-  EXPECT_LT(err_exact, 1.3e-3 * 1.1);  // FORMULATION 1.6-6 at 864 sphere panels
+  EXPECT_LT(err_exact, 1.3e-3 * 1.1);  // docs/theory.md 1.6-6 at 864 sphere panels
   EXPECT_LT(err_field, 1e-2);          // discretisation, ~1e-3 expected
 }
 

@@ -1,5 +1,5 @@
 // Dense influence assembly (solver/bem/influence.hpp): entries equal the kernels, self terms,
-// thread-count independence, and the velocity matrices A_x, B_x (FORMULATION.md 1.5).
+// thread-count independence, and the velocity matrices A_x, B_x (docs/theory.md 1.5).
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -29,7 +29,7 @@ TEST(Influence, EntriesEqualTheKernels) {
       EXPECT_EQ(m.source(i, j), r.source);
     }
   // The cube-sphere panels are slightly twisted (corners on the sphere), so D_ii is the small
-  // non-zero principal value; closure of the watertight bilinear surface (FORMULATION 1.3):
+  // non-zero principal value; closure of the watertight bilinear surface (docs/theory.md 1.3):
   // D_ii = -2 pi - sum_{j != i} D_ij, to round-off with the exact kernels.
   const auto ex = AssembleInfluence(panels, KernelMethod::kExact);
   double worst = 0.0, largest_pv = 0.0;
@@ -60,7 +60,7 @@ TEST(Influence, IndependentOfTheThreadCount) {
   EXPECT_EQ((one.source - two.source).cwiseAbs().maxCoeff(), 0.0);
 }
 
-// Task 5 / FORMULATION 1.5: grad phi(P) = (1/4 pi)[A phi - B sigma] at points in the fluid, with
+// docs/theory.md 1.5 (paper eqs. 25-27): grad phi(P) = (1/4 pi)[A phi - B sigma] at points in the fluid, with
 // phi, sigma the sphere-in-a-stream solution. (a) against central differences (h = 1e-6 a) of the
 // potential reconstructed from the D, S rows, phi(P) = (1/4 pi)[D(P) phi - S(P) sigma]: 1e-6;
 // (b) against the exact perturbation velocity of the sphere at r = 1.5 a: discretisation error,
@@ -121,7 +121,7 @@ TEST(Influence, VelocityMatricesMatchFiniteDifferencesAndTheSphere) {
   }
   std::printf("[vel] control points: normal velocity vs sigma: mean %.2e U, max %.2e U\n", mean_err,
               max_err);
-  EXPECT_LT(mean_err, 0.05);  // the on-surface BIE derivative converges slowly (FORMULATION 2.6)
+  EXPECT_LT(mean_err, 0.05);  // the on-surface BIE derivative converges slowly (docs/theory.md 2.6)
 }
 
 }  // namespace

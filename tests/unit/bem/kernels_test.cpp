@@ -1,4 +1,4 @@
-// VALIDATION.md H1 / FORMULATION.md 1.6 items 1-4 and 8: the constant source and dipole panel
+// docs/validation.md H1 / docs/theory.md 1.6 items 1-4 and 8: the constant source and dipole panel
 // kernels (solver/bem/kernels.hpp) against tensor Gauss quadrature, central finite differences,
 // the jump relations across the panel, the twisted-panel identities and the far-field table.
 #include <gtest/gtest.h>
@@ -99,7 +99,7 @@ TEST(PanelGeometry, FrameAreaAndMoments) {
                Error);  // zero area
 }
 
-// FORMULATION 1.6 item 1: S, D, grad S, grad D vs 48x48 Gauss on random flat quads and triangles,
+// docs/theory.md 1.6 item 1: S, D, grad S, grad D vs 48x48 Gauss on random flat quads and triangles,
 // points 0.5-10 d from the area centroid on both sides; tolerance 1e-8, normalised by the
 // magnitude scale of each quantity (A/R, A/R^2, A/R^2, A/R^3) added to |reference| since D and the
 // gradient components pass through zero.
@@ -121,7 +121,7 @@ TEST(PanelKernels, ExactFormsMatchGaussQuadrature) {
   }
   RecordProperty("worst_S", std::to_string(worst[0]));
   RecordProperty("worst_D", std::to_string(worst[1]));
-  EXPECT_LT(worst[0], 1e-8) << "S vs quadrature";       // FORMULATION 1.6-1: 1e-8
+  EXPECT_LT(worst[0], 1e-8) << "S vs quadrature";       // docs/theory.md 1.6-1: 1e-8
   EXPECT_LT(worst[1], 1e-8) << "D vs quadrature";
   EXPECT_LT(worst[2], 1e-8) << "grad S vs quadrature";
   EXPECT_LT(worst[3], 1e-8) << "grad D vs quadrature";
@@ -129,7 +129,7 @@ TEST(PanelKernels, ExactFormsMatchGaussQuadrature) {
               worst[0], worst[1], worst[2], worst[3]);
 }
 
-// FORMULATION 1.6 item 2: gradients vs central differences of the potentials, h = 1e-6 d,
+// docs/theory.md 1.6 item 2: gradients vs central differences of the potentials, h = 1e-6 d,
 // tolerance 1e-6 (normalised as above). Run for every kernel method, since the far-field
 // gradients are the exact derivatives of the expansions. Catches a wrong sign of grad D.
 TEST(PanelKernels, GradientsMatchCentralDifferences) {
@@ -164,11 +164,11 @@ TEST(PanelKernels, GradientsMatchCentralDifferences) {
   }
 }
 
-// FORMULATION 1.6 item 3: jump relations at the control point and at an off-centre point.
+// docs/theory.md 1.6 item 3: jump relations at the control point and at an off-centre point.
 TEST(PanelKernels, JumpRelationsAcrossThePanel) {
   // Unit square at height h on its axis: solid angle of a 2a x 2b rectangle,
   // Omega = 4 atan(a b / (h sqrt(a^2 + b^2 + h^2))) (exact; = 6.2718716 at h = 1e-3, a = b = 1/2).
-  // Note: FORMULATION 1.3 quotes 6.2709 "for a unit panel" at z = 1e-3, which is not the unit
+  // Note: docs/theory.md 1.3 quotes 6.2709 "for a unit panel" at z = 1e-3, which is not the unit
   // square (its panel is not specified); the exact value is used here.
   const PanelGeometry sq = MakePanelGeometry(
       {Vec3(-0.5, -0.5, 0), Vec3(0.5, -0.5, 0), Vec3(0.5, 0.5, 0), Vec3(-0.5, 0.5, 0)});
@@ -210,8 +210,8 @@ TEST(PanelKernels, JumpRelationsAcrossThePanel) {
   }
 }
 
-// FORMULATION 1.2 / 1.6 item 4: a strongly twisted panel, the unit square with corner 3 raised by
-// 0.25 (the extreme twist of FORMULATION 1.2: corners +-0.0625 off the mean plane).
+// docs/theory.md 1.2 / 1.6 item 4: a strongly twisted panel, the unit square with corner 3 raised by
+// 0.25 (the extreme twist of docs/theory.md 1.2: corners +-0.0625 off the mean plane).
 TEST(PanelKernels, TwistedPanelDipoleIsBoundaryOnly) {
   const std::array<Vec3, 4> x = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0.25), Vec3(0, 1, 0)};
   const PanelGeometry g = MakePanelGeometry(x);
@@ -230,9 +230,9 @@ TEST(PanelKernels, TwistedPanelDipoleIsBoundaryOnly) {
     if (r >= g.diagonal) worst_src = std::max(worst_src, NErr(e.source, q.source, 0.0));
   }
   EXPECT_LT(worst_diag, 1e-12);  // (1,2,3)+(1,3,4) = (1,2,4)+(2,3,4): round-off
-  EXPECT_LT(worst_quad, 1e-8);   // = bilinear-surface quadrature (FORMULATION: 8 digits)
+  EXPECT_LT(worst_quad, 1e-8);   // = bilinear-surface quadrature (docs/theory.md 1.6: 8 digits)
   EXPECT_LT(worst_grad, 1e-8);   // vortex-ring gradient = bilinear quadrature
-  // Source on the flat projection: FORMULATION 1.2(a) quotes 0.8 % at ~1 panel size for a
+  // Source on the flat projection: docs/theory.md 1.2(a) quotes 0.8 % at ~1 panel size for a
   // 0.25-panel-size corner offset; here we require <= 1 % at R >= d.
   EXPECT_LT(worst_src, 1e-2);
   std::printf("[H1] twisted panel: D diag split %.1e, D vs quad %.1e, gradD vs quad %.1e, "
@@ -253,7 +253,7 @@ TEST(PanelKernels, TwistedPanelDipoleIsBoundaryOnly) {
   std::printf("[H1] twisted panel principal value D_ii = %.6e\n", self.dipole);
 }
 
-// FORMULATION 1.4 / 1.6 item 8: far-field errors over 400 random directions for a quad of
+// docs/theory.md 1.4 / 1.6 item 8: far-field errors over 400 random directions for a quad of
 // aspect ~1.3 (d = max diagonal, R from the area centroid), must stay within 2x the table:
 //   R/d      S monopole  S 2nd moment  D point dipole*  D 2nd moment*   (* relative to A/R^2)
 //   2        1.2e-2      3.2e-4        2.7e-2           1.1e-3
@@ -304,7 +304,7 @@ TEST(PanelKernels, AutomaticSwitchDistances) {
   EXPECT_EQ(at(2.99, KernelMethod::kAuto).source, at(2.99, KernelMethod::kExact).source);
   EXPECT_EQ(at(3.01, KernelMethod::kAuto).source, at(3.01, KernelMethod::kSecondMoment).source);
   EXPECT_EQ(at(7.99, KernelMethod::kAuto).dipole, at(7.99, KernelMethod::kSecondMoment).dipole);
-  // Issue 4: kAuto keeps the second-moment expansion beyond 3 d (no monopole switch at 8 d).
+  // kAuto keeps the second-moment expansion beyond 3 d (no monopole switch at 8 d).
   EXPECT_EQ(at(8.01, KernelMethod::kAuto).dipole, at(8.01, KernelMethod::kSecondMoment).dipole);
   // Jumps at the switch points: within the table's expansion errors (2.5e-4 at 3 d, ~1e-3 at 8 d).
   const double s3 = at(3.0, KernelMethod::kExact).source;

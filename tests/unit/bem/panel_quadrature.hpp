@@ -1,7 +1,7 @@
 /// \file panel_quadrature.hpp
 /// \brief Test reference: tensor Gauss-Legendre integration of the source and dipole kernels over
 /// the bilinear surface spanned by four corners (flat panels are a special case). Used by the
-/// kernel tests (VALIDATION.md H1) as the independent reference for the closed forms.
+/// kernel tests (docs/validation.md H1) as the independent reference for the closed forms.
 #pragma once
 
 #include <array>

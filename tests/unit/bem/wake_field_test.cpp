@@ -1,4 +1,4 @@
-// WakeField (solver/bem/wake_field.hpp, issue 6): the effective inflow wake in the propeller disc.
+// WakeField (solver/bem/wake_field.hpp): the effective inflow wake in the propeller disc.
 // Uniform inflow, harmonic description with PCHIP radial interpolation, sampled grids (trigonometric
 // interpolation) and their input errors, the ship/blade angle convention and the disc mean.
 // Every assertion names its reference and tolerance.

@@ -1,5 +1,5 @@
 // Coupling geometry (solver/coupling/wetted_surface.hpp): panel corners on the structural nodes, the
-// transformation T (seed paper eq. 37) and the force transfer (its transpose).
+// transformation T (Young (2007) eq. 37) and the force transfer (its transpose).
 #include "solver/coupling/wetted_surface.hpp"
 
 #include <gtest/gtest.h>
@@ -73,7 +73,7 @@ TEST(WettedSurface, TIsTheCornerAverageOfTheNormalVelocity) {
 }
 
 TEST(WettedSurface, ForceTransferConservesForceAndMoment) {
-  // Issue 5: the sum of nodal forces equals the integrated panel force vector and moment to 1e-10.
+  // Target: the sum of nodal forces equals the integrated panel force vector and moment to 1e-10.
   const Meshes m = Dtmb4119(40, 20);
   WettedSurface w;
   ASSERT_TRUE(MakeWettedSurface(m.panels, m.layout.unknown_panel, m.solid, WettedSurfaceOptions{}, &w).ok());
@@ -103,7 +103,7 @@ TEST(WettedSurface, ForceTransferConservesForceAndMoment) {
 }
 
 TEST(LoadTransfer, ConsistentFaceLoadsConserveForceAndMoment) {
-  // Issue 5 (same target as the corner transfer): nodal forces by the face shape functions, with
+  // Same target as the corner transfer: nodal forces by the face shape functions, with
   // the minimum-norm moment correction, reproduce the panel forces' resultant and moment about the
   // origin (and hence about any point) to 1e-10 relative.
   const Meshes m = Dtmb4119(40, 20);

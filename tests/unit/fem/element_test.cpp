@@ -85,7 +85,7 @@ TEST(Material, IsotropicMatrixAndValidation) {
 }
 
 TEST(Element, RigidBodyModesOnly) {
-  // Reference: FORMULATION 5.2/5.3 -- C3D20, C3D15, C3D8, C3D8I, C3D6 have exactly 6 zero
+  // Reference: docs/theory.md 5.2/5.3 -- C3D20, C3D15, C3D8, C3D8I, C3D6 have exactly 6 zero
   // eigenvalues (rigid body); C3D20R single element has 6 + 6 spurious = 12.
   const std::pair<Formulation, int> cases[] = {{Formulation::kHex20, 6},  {Formulation::kWedge15, 6},
                                                {Formulation::kHex8, 6},   {Formulation::kHex8I, 6},
@@ -115,7 +115,7 @@ TEST(Element, ConsistentMassPositiveDefiniteAndTotal) {
     const Eigen::MatrixX3d X = DistortedElement(f);
     const Eigen::MatrixXd M = ElementMass(f, X, kSteel);
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(M);
-    // Reference: positive definite (FORMULATION 5.1, 5.3: 3x3x3 resp. 6-point x 3 rule).
+    // Reference: positive definite (docs/theory.md 5.1, 5.3: 3x3x3 resp. 6-point x 3 rule).
     EXPECT_GT(es.eigenvalues().minCoeff(), 1e-8 * es.eigenvalues().maxCoeff()) << Name(f);
     const double mass = kSteel.Density() * ElementVolume(f, X);
     for (int d = 0; d < 3; ++d) {
@@ -133,7 +133,7 @@ TEST(Element, ConsistentMassPositiveDefiniteAndTotal) {
   EXPECT_NEAR(ElementVolume(Formulation::kHex20, X), 3.0, 1e-14);  // Reference: 2 * 1.5 * 1.
 }
 
-// The pitfall of FORMULATION 5.1 / 12.5: a 2x2x2 mass is rank 24 of 60, a 9-point wedge mass
+// The pitfall of docs/theory.md 5.1 / 12.5: a 2x2x2 mass is rank 24 of 60, a 9-point wedge mass
 // rank 27 of 45. Our mass must not use them: it is full rank, and differs from the 2x2x2 result.
 TEST(Element, MassDoesNotUseReducedRule) {
   auto rank_with = [](Formulation f, const std::vector<QuadPoint>& rule) {
@@ -148,9 +148,9 @@ TEST(Element, MassDoesNotUseReducedRule) {
     for (int i = 0; i < m.rows(); ++i) rank += es.eigenvalues()[i] > 1e-10 * es.eigenvalues().maxCoeff();
     return 3 * rank;
   };
-  EXPECT_EQ(rank_with(Formulation::kHex20, HexGauss(2)), 24);        // Reference: 24/60 (FORMULATION 5.1)
+  EXPECT_EQ(rank_with(Formulation::kHex20, HexGauss(2)), 24);        // Reference: 24/60 (docs/theory.md 5.1)
   EXPECT_EQ(rank_with(Formulation::kHex20, MassRule(Formulation::kHex20R)), 60);  // ours: full
-  EXPECT_EQ(rank_with(Formulation::kWedge15, WedgeRule(3, 3)), 27);  // Reference: 27/45 (FORMULATION 5.3)
+  EXPECT_EQ(rank_with(Formulation::kWedge15, WedgeRule(3, 3)), 27);  // Reference: 27/45 (docs/theory.md 5.3)
   EXPECT_EQ(rank_with(Formulation::kWedge15, MassRule(Formulation::kWedge15)), 45);
   EXPECT_EQ(MassRule(Formulation::kHex20R).size(), 27u);
   EXPECT_EQ(MassRule(Formulation::kWedge15).size(), 18u);

@@ -1,4 +1,4 @@
-// Rotating blade (FORMULATION.md 6, pitfall 8): RotatingStiffness and CampbellSweep. Sign checks of
+// Rotating blade (docs/theory.md 6 and 12, pitfall 8): RotatingStiffness and CampbellSweep. Sign checks of
 // the spin-softening and stress-stiffening terms, the centrifugal prestress of a radial bar against
 // the 1-D solution, and MAC tracking of two modes that cross. The Southwell coefficients (S6) are in
 // tests/verification/fem/rotation_southwell_test.cpp.
@@ -70,7 +70,7 @@ TEST(Rotation, SpinSofteningOnlyIsMinusOmegaSquaredProjectedMass) {
   const double omega = 2 * kPi * 600.0 / 60.0;
   EXPECT_NEAR(s.omega, omega, 1e-12 * omega);  // Reference: Omega = 2 pi n / 60
   const SparseMatrix MP = as.ProjectedMass(Eigen::Vector3d::UnitZ());
-  // Reference: K_eff = K - Omega^2 M_P (FORMULATION 6), to round-off.
+  // Reference: K_eff = K - Omega^2 M_P (docs/theory.md 6), to round-off.
   EXPECT_LT(SparseMatrix(s.K_eff - (K - omega * omega * MP)).norm(), 1e-13 * K.norm());
   EXPECT_TRUE(s.prestress.empty());
 

@@ -1,4 +1,4 @@
-// Assembly, static solver statuses, stress utilities, modal solver API (FORMULATION 5-7).
+// Assembly, static solver statuses, stress utilities, modal solver API (docs/theory.md 5-7).
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -89,7 +89,7 @@ TEST(StaticSolver, UnclampedModelGivesStatusNotCrash) {
 }
 
 TEST(StaticSolver, ReducedIntegrationStripIsRefused) {
-  // FORMULATION 5.2: a C3D20R strip one element wide and thick, clamped at one end, is singular
+  // docs/theory.md 5.2: a C3D20R strip one element wide and thick, clamped at one end, is singular
   // (4 zero-energy modes). The solver must report it, not return garbage.
   BoxMeshOptions o;
   o.length = 1.0;

@@ -1,4 +1,4 @@
-// Each driver reaches the known optimum of constrained analytic test problems (issue 7 acceptance:
+// Each driver reaches the known optimum of constrained analytic test problems (acceptance:
 // "within 1e-6"). References and their derivation: test_problems.hpp.
 //
 // Tolerances per driver family: |f - f*|, max_i |x_i - x*_i| and hydroflex's feasibility tolerance

@@ -1,5 +1,5 @@
 // Frequency windows between excitation orders and the worst separation over the rpm range
-// (optimizer/frequency_windows.hpp, FORMULATION.md 10(a)).
+// (optimizer/frequency_windows.hpp, docs/theory.md 10(a)).
 #include "optimizer/frequency_windows.hpp"
 
 #include <gtest/gtest.h>

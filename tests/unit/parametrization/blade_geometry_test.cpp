@@ -1,4 +1,4 @@
-// Helicoidal blade construction against the DTMB 4119 table (issue 2 acceptance).
+// Helicoidal blade construction against the DTMB 4119 table.
 #include "parametrization/geometry/blade_geometry.hpp"
 
 #include <gtest/gtest.h>
@@ -19,9 +19,9 @@ TEST(Dtmb4119, SectionsReproduceTheTable) {
   // At every tabulated station inside the blade: chord along the helix, nose-tail pitch angle
   // atan(P / (pi D r/R)), maximum thickness (at x/c = 0.45, normal to the mean line) and maximum
   // camber (at x/c = 0.5153) are those of the table, to 1e-10 relative
-  // (shared/data/dtmb4119/geometry_10stations.csv).
+  // (studies/data/dtmb4119/geometry_10stations.csv).
   const PropellerSurface s(test::Dtmb4119(0.995));
-  const auto t = test::ReadCsv(test::SharedData("dtmb4119/geometry_10stations.csv"));
+  const auto t = test::ReadCsv(test::StudiesData("dtmb4119/geometry_10stations.csv"));
   const auto rr = t.Numbers("r_R"), cd = t.Numbers("c_D"), pd = t.Numbers("P_D"), tc = t.Numbers("tmax_c"),
              fc = t.Numbers("fmax_c"), phi_deg = t.Numbers("phiP_deg");
   const double D = 0.3048;
@@ -59,7 +59,7 @@ TEST(Dtmb4119, ExpandedAreaRatio) {
 }
 
 TEST(Propeller, FrameAndSigns) {
-  // DESIGN.md frames: blade along +y, x downstream; the back (suction side) faces upstream, the LE
+  // Frames (docs/conventions.md 2): blade along +y, x downstream; the back (suction side) faces upstream, the LE
   // leads in the direction of rotation (-theta for Omega = (-omega, 0, 0)); blade k is the key
   // blade turned by 2 pi k / Z.
   const PropellerSurface s(test::Dtmb4119());

@@ -12,9 +12,9 @@ namespace hf {
 namespace {
 
 TEST(NacaA08, FormulaMatchesAbbottTable) {
-  // shared/data/naca_sections/naca_a08_meanline.csv: y_c (% chord, C_Li = 1) to the table's last
+  // tests/data/naca_sections/naca_a08_meanline.csv: y_c (% chord, C_Li = 1) to the table's last
   // digit (0.0005 %c) and slope dy_c/dx (5 decimals: 1e-5), at the tabulated stations.
-  const auto t = test::ReadCsv(test::SharedData("naca_sections/naca_a08_meanline.csv"));
+  const auto t = test::ReadCsv(test::TestData("naca_sections/naca_a08_meanline.csv"));
   const auto x = t.Numbers("x_c");
   const auto y = t.Numbers("yc_pct_CLi1_Abbott_table_OpenProp_v1");
   const auto dy = t.Numbers("dycdx_CLi1_Abbott_table_OpenProp_v1");
@@ -48,7 +48,7 @@ TEST(NacaA08, NormalisedMaximumIsExactlyOne) {
 TEST(Naca66Tmb, ReproducesTableAndPeaksAtOne) {
   // Blunt TE (the raw form): every tabulated station exactly (an interpolant); closed TE: the
   // stations up to the maximum at x = 0.45 exactly, T(1) = 0.
-  const auto t = test::ReadCsv(test::SharedData("naca_sections/naca66_tmb_modified_thickness.csv"));
+  const auto t = test::ReadCsv(test::TestData("naca_sections/naca66_tmb_modified_thickness.csv"));
   const auto x = t.Numbers("x_c"), tt = t.Numbers("t_t0_recommended");
   SectionShape blunt(ThicknessForm::kNaca66TmbModified, MeanlineForm::kNone, false);
   SectionShape closed(ThicknessForm::kNaca66TmbModified, MeanlineForm::kNone, true);
@@ -69,7 +69,7 @@ TEST(Naca66Tmb, SectionAreaMatchesTrapezoidalTable) {
   // Area of the thickness form int_0^1 T dx (blunt form) against the trapezoidal integral of the
   // 27-station table. The two differ by the trapezoid rule's O(h^2) error, which the sqrt(x)
   // leading edge makes largest near x = 0; tolerance 0.5 %.
-  const auto t = test::ReadCsv(test::SharedData("naca_sections/naca66_tmb_modified_thickness.csv"));
+  const auto t = test::ReadCsv(test::TestData("naca_sections/naca66_tmb_modified_thickness.csv"));
   const auto x = t.Numbers("x_c"), tt = t.Numbers("t_t0_recommended");
   double trap = 0;
   for (std::size_t i = 1; i < x.size(); ++i) trap += 0.5 * (tt[i] + tt[i - 1]) * (x[i] - x[i - 1]);

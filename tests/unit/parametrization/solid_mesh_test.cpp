@@ -1,5 +1,5 @@
 // FEM solid mesh (parametrization/meshing/solid_mesh.hpp): coincidence with the BEM nodes,
-// element layout, Jacobians and volume (issue 2 acceptance).
+// element layout, Jacobians and volume.
 #include "parametrization/meshing/solid_mesh.hpp"
 
 #include <gtest/gtest.h>
@@ -35,7 +35,7 @@ std::vector<int> ClosedKeyBlade(const PanelMesh& m) {
 
 TEST(SolidMesh, OuterCornerNodesAreTheBemNodesBitForBit) {
   // Every corner node of every key-blade panel is a solid-mesh node with the same id and
-  // bit-identical coordinates (seed paper sect. 2.8: coupling without interpolation); every
+  // bit-identical coordinates (Young (2007) sect. 2.8: coupling without interpolation); every
   // outer element face's corner nodes are panel corners.
   const PropellerSurface s(test::Dtmb4119());
   const MeshOptions o = Options(40, 20);

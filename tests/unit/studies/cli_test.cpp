@@ -1,5 +1,5 @@
-// Tests of the hydroflex executable: exit codes and "nothing written on failure" (DESIGN.md, the
-// command line and what a run leaves behind; issue 2).
+// Tests of the hydroflex executable: exit codes and "nothing written on failure"
+// (docs/conventions.md 7 and 8).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -77,8 +77,8 @@ TEST_F(Cli, SchemaAndVersion) {
 }
 
 TEST_F(Cli, MeshRunWritesTheDocumentedFolder) {
-  // Reference: DESIGN.md (config.resolved.yaml, summary.json with status/message/analysis/
-  // wall_time_s/version) and issue 2 (mesh counts, blade volume, EAR, worst Jacobian).
+  // Reference: docs/conventions.md 7.1-7.2 (config.resolved.yaml, summary.json with
+  // status/message/analysis/wall_time_s/version; mesh counts, blade volume, EAR, worst Jacobian).
   TempDir dir;
   const auto case_file = dir.Write("small_prop.yaml", test::kPropellerCase);
   const auto out = dir.path() / "out";
@@ -99,7 +99,7 @@ TEST_F(Cli, MeshRunWritesTheDocumentedFolder) {
   EXPECT_EQ(s["mesh"]["dofs"], 3 * s["mesh"]["solid_nodes"].get<int>());
   EXPECT_GT(s["jacobian"]["min_det"].get<double>(), 0.0);
   // Panel (flat bilinear patches) and solid (quadratic) volumes differ by a few per cent on this
-  // coarse 12 x 6 mesh; the 0.5 % agreement of issue 2 is checked at 40 x 20 by the meshing tests.
+  // coarse 12 x 6 mesh; the 0.5 % agreement target is checked at 40 x 20 by the meshing tests.
   EXPECT_LT(std::abs(s["blade_volume_m3"]["relative_difference"].get<double>()), 0.10);
   // The resolved config runs as it stands.
   EXPECT_EQ(Hydroflex(dir, "check '" + (out / "config.resolved.yaml").string() + "'"), 0)

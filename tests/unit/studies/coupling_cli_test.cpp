@@ -1,7 +1,7 @@
-// The coupled analyses of `hydroflex run` (issue 5): `analysis: hydroelastic` and `coupling.wet_modes`
+// The coupled analyses of `hydroflex run`: `analysis: hydroelastic` and `coupling.wet_modes`
 // in `analysis: modal`: configuration errors (exit 2, the key named, nothing written), a small
 // successful hydroelastic run and its summary.json keys and files, and the wet modes of the elliptic
-// hydrofoil (DESIGN.md, "The command line and what a run leaves behind").
+// hydrofoil (docs/conventions.md 7).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -108,7 +108,7 @@ TEST_F(CouplingCli, SmallDtmb4119HydroelasticRunWritesSummaryAndFiles) {
     ASSERT_TRUE(s[group].contains("KT")) << group;
     EXPECT_TRUE(s[group]["KT"].is_number()) << group;
   }
-  // Rigid K_T near PROPAN's 0.1557 (shared/data/dtmb4119; friction-corrected, coarse grid: 15 %),
+  // Rigid K_T near PROPAN's 0.1557 (studies/data/dtmb4119; friction-corrected, coarse grid: 15 %),
   // and the deformed-blade change is small (aluminium blade: below 1 %).
   EXPECT_NEAR(s["rigid"]["KT"].get<double>() / 0.155653, 1.0, 0.15);
   EXPECT_LT(std::abs(s["change"]["KT"].get<double>()), 0.01 * s["rigid"]["KT"].get<double>());
@@ -119,7 +119,7 @@ TEST_F(CouplingCli, SmallDtmb4119HydroelasticRunWritesSummaryAndFiles) {
   for (const auto& m : s["modes"]) {
     ASSERT_TRUE(m.contains("wet_frequency_hz")) << m;
     EXPECT_LT(m["wet_frequency_hz"].get<double>(), m["frequency_hz"].get<double>()) << m;
-    EXPECT_GT(m["wet_over_dry"].get<double>(), 0.3) << m;  // trend (VALIDATION C3): about 50 % reduction
+    EXPECT_GT(m["wet_over_dry"].get<double>(), 0.3) << m;  // trend (docs/validation.md C3): about 50 % reduction
     EXPECT_LT(m["wet_over_dry"].get<double>(), 0.8) << m;
   }
   EXPECT_EQ(s["wet_modes"].size(), 3u);
@@ -142,7 +142,7 @@ TEST_F(CouplingCli, SmallDtmb4119HydroelasticRunWritesSummaryAndFiles) {
 }
 
 TEST_F(CouplingCli, ModalWithWetModesOnTheEllipticHydrofoil) {
-  // elliptic_hydrofoil_modes.yaml (VALIDATION C1) on a coarse 20 x 10 grid.
+  // elliptic_hydrofoil_modes.yaml (docs/validation.md C1) on a coarse 20 x 10 grid.
   TempDir dir;
   std::string text = Slurp(std::filesystem::path(HF_CASES_DIR) / "elliptic_hydrofoil_modes.yaml");
   text = test::Replace(text, "chordwise_panels: 40", "chordwise_panels: 20");

@@ -1,5 +1,5 @@
-// The structural analyses of `hydroflex run` (issue 3): static, modal, campbell, and their
-// summary.json keys (DESIGN.md, "The command line and what a run leaves behind").
+// The structural analyses of `hydroflex run`: static, modal, campbell, and their
+// summary.json keys (docs/conventions.md 7).
 #include <gtest/gtest.h>
 
 #include <cmath>

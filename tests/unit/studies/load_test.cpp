@@ -1,4 +1,4 @@
-// Tests of studies/config/load: YAML case -> RunConfig, and every bad input of issue 2 located at
+// Tests of studies/config/load: YAML case -> RunConfig, and every kind of bad input located at
 // file:line:column with its key.
 #include "studies/config/load.hpp"
 
@@ -71,7 +71,7 @@ TEST(LoadRunConfig, EveryShippedCaseLoads) {
 }
 
 TEST(LoadRunConfig, Dtmb4119ReproducesTheSharedTable) {
-  // Reference: ../shared/data/dtmb4119/geometry_10stations.csv, copied inline into the case.
+  // Reference: studies/data/dtmb4119/geometry_10stations.csv, copied inline into the case.
   const RunConfig cfg = LoadRunConfig(test::CaseFile("dtmb4119.yaml"));
   ASSERT_TRUE(cfg.propeller.has_value());
   const PropellerParams& p = *cfg.propeller;
@@ -82,7 +82,7 @@ TEST(LoadRunConfig, Dtmb4119ReproducesTheSharedTable) {
   EXPECT_EQ(p.section.thickness_form(), ThicknessForm::kNaca66TmbModified);
   EXPECT_EQ(p.section.meanline_form(), MeanlineForm::kNacaA08);
   EXPECT_FALSE(p.thickness_over_diameter);
-  const test::CsvTable t = test::ReadCsv(test::SharedData("dtmb4119/geometry_10stations.csv"));
+  const test::CsvTable t = test::ReadCsv(test::StudiesData("dtmb4119/geometry_10stations.csv"));
   const auto r = t.Numbers("r_R");
   ASSERT_EQ(r.size(), 10u);
   EXPECT_EQ(p.chord.abscissae(), r);
@@ -98,7 +98,7 @@ TEST(LoadRunConfig, Dtmb4119ReproducesTheSharedTable) {
 }
 
 TEST(LoadRunConfig, DistributionsFileGivesTheSameBladeAsTheInlineTable) {
-  // Reference: tests/data/dtmb4119_from_csv.yaml reads the same shared CSV as the inline case.
+  // Reference: tests/data/dtmb4119_from_csv.yaml reads the same shipped CSV as the inline case.
   const RunConfig from_csv = LoadRunConfig(test::TestData("dtmb4119_from_csv.yaml"));
   const RunConfig inline_case = LoadRunConfig(test::CaseFile("dtmb4119.yaml"));
   const PropellerParams& a = *from_csv.propeller;
@@ -113,7 +113,7 @@ TEST(LoadRunConfig, DistributionsFileGivesTheSameBladeAsTheInlineTable) {
 }
 
 TEST(LoadRunConfig, FoilCasesCarryTheirNumbers) {
-  // Reference: VALIDATION.md S3 (elliptic hydrofoil) and S4 (curved fan blade, chord 2 R sin 0.25).
+  // Reference: docs/validation.md S3 (elliptic hydrofoil) and S4 (curved fan blade, chord 2 R sin 0.25).
   const RunConfig s3 = LoadRunConfig(test::CaseFile("elliptic_hydrofoil.yaml"));
   ASSERT_TRUE(s3.foil.has_value());
   EXPECT_DOUBLE_EQ(s3.foil->span, 0.5);
@@ -153,14 +153,15 @@ TEST(LoadRunConfig, DefaultsAreFilledInAndTheResolvedConfigReloadsToTheSameCase)
 }
 
 TEST(LoadRunConfig, FullIntegrationMeshAcceptsOneSpanwiseElement) {
-  // Reference: only reduced integration (hex20r) needs 2 elements per in-plane direction (issue 2).
+  // Reference: only reduced integration (hex20r) needs 2 elements per in-plane direction
+  // (docs/theory.md 5.2).
   TempDir dir;
   const std::string text = Replace(Replace(test::kPropellerCase, "spanwise_panels: 6", "spanwise_panels: 1"),
                                    "mesh:\n", "mesh:\n  fe: {element: hex20}\n");
   EXPECT_NO_THROW(LoadRunConfig(dir.Write("case.yaml", text)));
 }
 
-// --- bad input: one test per case of issue 2 --------------------------------------------------
+// --- bad input: one test per kind of error -------------------------------------------------------
 
 TEST(LoadRunConfigErrors, UnknownKeySuggestsTheClosest) {
   TempDir dir;
@@ -218,7 +219,7 @@ TEST(LoadRunConfigErrors, OutOfRangeGivesTheRangeInTheDocumentedFormat) {
   const std::string text = Replace(test::kPropellerCase, "blades: 3", "blades: 20");
   const auto path = dir.path() / "case.yaml";
   const ConfigError e = LoadError(dir, text);
-  // Reference: the message format of the brief.
+  // Reference: the message format of docs/conventions.md 6.
   const std::string expected = path.string() + ":" + std::to_string(LineOf(text, "blades: 20")) + ":" +
                                std::to_string(ColumnOf(text, "20")) +
                                ": key 'geometry.propeller.blades': value 20 is outside the allowed range [1, 12]";

@@ -1,5 +1,5 @@
-// `analysis: open_water` (issue 4): the steady BEM sweep over flow.advance_ratios through the CLI,
-// its summary.json "points" (DESIGN.md, "The command line and what a run leaves behind"), CSV
+// `analysis: open_water`: the steady BEM sweep over flow.advance_ratios through the CLI,
+// its summary.json "points" (docs/conventions.md 7), CSV
 // tables, and the new schema keys (flow.advance_ratios, flow.density, bem.*, output.cp_radii).
 #include <gtest/gtest.h>
 
@@ -28,8 +28,8 @@ std::string Small4119(const std::string& advance_ratios = "[0.6, 0.833, 1.0]") {
   text = test::Replace(text, "spanwise_panels: 20", "spanwise_panels: 10");
   text = test::Replace(text, "advance_ratios: [0.5, 0.6, 0.7, 0.833, 0.9, 1.0, 1.1]", "advance_ratios: " + advance_ratios);
   // The reference CSV path is relative to the shipped case's folder: give it absolutely.
-  text = test::Replace(text, "reference_csv: ../../../shared/data/dtmb4119/",
-                       "reference_csv: " + (std::filesystem::path(HF_SHARED_DATA_DIR) / "dtmb4119/").string());
+  text = test::Replace(text, "reference_csv: ../data/dtmb4119/",
+                       "reference_csv: " + (std::filesystem::path(HF_STUDIES_DATA_DIR) / "dtmb4119/").string());
   return text;
 }
 
@@ -66,14 +66,14 @@ TEST_F(OpenWaterCli, SmallDtmb4119SweepWritesPointsTablesAndFields) {
       EXPECT_FALSE(p[key].is_null()) << key;
     }
     EXPECT_EQ(p["status"], "ok");
-    // Reference: FORMULATION 2.5 tolerance (bem.kutta_tolerance 1e-3) met by the pressure Kutta.
+    // Reference: docs/theory.md 2.5 tolerance (bem.kutta_tolerance 1e-3) met by the pressure Kutta.
     EXPECT_LT(p["kutta_residual"].get<double>(), 1e-3);
-    // Signs (DESIGN.md): friction lowers K_T and raises K_Q.
+    // Signs (docs/conventions.md 4): friction lowers K_T and raises K_Q.
     EXPECT_LT(p["KT"].get<double>(), p["KT_inviscid"].get<double>());
     EXPECT_GT(p["KQ"].get<double>(), p["KQ_inviscid"].get<double>());
   }
   // K_T falls with J (a propeller's open-water curve), and K_T(0.833) is near PROPAN's blade
-  // K_T = 0.1557 (shared/data/dtmb4119): within 10 % on this coarse 20 x 10 grid.
+  // K_T = 0.1557 (studies/data/dtmb4119): within 10 % on this coarse 20 x 10 grid.
   EXPECT_GT(s["points"][0]["KT"].get<double>(), s["points"][1]["KT"].get<double>());
   EXPECT_GT(s["points"][1]["KT"].get<double>(), s["points"][2]["KT"].get<double>());
   EXPECT_NEAR(s["points"][1]["KT_inviscid"].get<double>() / 0.155653, 1.0, 0.10);
@@ -142,7 +142,7 @@ TEST_F(OpenWaterCli, NonPositiveAdvanceRatioIsAConfigErrorAtItsLine) {
 }
 
 TEST(OpenWaterConfig, NewKeysHaveTheirDocumentedDefaults) {
-  // Reference: the brief of the open_water analysis (defaults and ranges of the new keys).
+  // Reference: the schema of the open_water analysis (defaults and ranges of its keys).
   EXPECT_EQ(FindKey("flow.advance_ratios")->default_value, "[0.5, 0.6, 0.7, 0.833, 0.9, 1, 1.1]");
   EXPECT_EQ(FindKey("flow.advance_ratios")->RangeText(), "(0, inf)");
   EXPECT_EQ(FindKey("flow.density")->default_value, "1000");

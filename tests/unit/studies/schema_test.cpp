@@ -1,9 +1,12 @@
-// Tests of studies/config/schema: the one table of case-file keys (STYLE.md convention 13).
+// Tests of studies/config/schema: the one table of case-file keys (docs/conventions.md 9.6).
 #include "studies/config/schema.hpp"
 
 #include <gtest/gtest.h>
 
 #include <charconv>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <set>
 #include <string>
 
@@ -20,6 +23,19 @@ double ParseNumber(const std::string& s) {
   return v;
 }
 
+TEST(Schema, KeyReferenceInDocsIsCurrent) {
+  // Reference: docs/config.md is the output of `hydroflex schema --markdown`, so the key reference a
+  // user reads is the table the loader enforces. Regenerate it after a schema change with
+  //   build/bin/hydroflex schema --markdown > docs/config.md
+  const std::filesystem::path doc = std::filesystem::path(HF_SOURCE_DIR) / "docs" / "config.md";
+  std::ifstream in(doc);
+  ASSERT_TRUE(in) << "cannot open " << doc;
+  std::ostringstream text;
+  text << in.rdbuf();
+  EXPECT_TRUE(text.str() == SchemaMarkdown())
+      << doc << " is out of date: build/bin/hydroflex schema --markdown > docs/config.md";
+}
+
 TEST(Schema, KeysAreUnique) {
   // Reference: a key path names exactly one entry of the table.
   std::set<std::string> seen;
@@ -30,7 +46,7 @@ TEST(Schema, KeysAreUnique) {
 TEST(Schema, EveryKeyHasTypeDescriptionAndADefaultOrIsRequired) {
   for (const KeySpec& k : Schema()) {
     EXPECT_FALSE(k.description.empty()) << k.path;
-    // Reference: "all optional unless stated" (issue 2); required keys have no default.
+    // Reference: "all optional unless stated" (docs/conventions.md 6); required keys have no default.
     if (k.required) {
       EXPECT_TRUE(k.default_value.empty()) << k.path;
     } else {
@@ -88,7 +104,7 @@ TEST(Schema, DefaultsComeFromTheParametrizationStructs) {
 }
 
 TEST(Schema, RangesPrintAsIntervals) {
-  // Reference: the ranges of issue 2 / the brief: blades [1, 12], hub_ratio (0, 0.6).
+  // Reference: the documented ranges (hydroflex schema): blades [1, 12], hub_ratio (0, 0.6).
   EXPECT_EQ(FindKey("geometry.propeller.blades")->RangeText(), "[1, 12]");
   EXPECT_EQ(FindKey("geometry.propeller.hub_ratio")->RangeText(), "(0, 0.6)");
   EXPECT_EQ(FindKey("geometry.propeller.diameter")->RangeText(), "(0, inf)");

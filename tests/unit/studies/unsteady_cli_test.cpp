@@ -1,4 +1,4 @@
-// `analysis: unsteady` of `hydroflex run` (issue 6): a small run of the DTMB 4119 case in the
+// `analysis: unsteady` of `hydroflex run`: a small run of the DTMB 4119 case in the
 // 3-cycle wake (summary.json "unsteady" and "harmonics", the CSV tables and the VTU series), and the
 // configuration errors of the unsteady keys and of flow.wake_file (exit 2, nothing written, the
 // key or file and the problem named). Also coupling.time_domain of analysis hydroelastic.

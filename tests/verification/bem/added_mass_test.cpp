@@ -1,8 +1,8 @@
-// VALIDATION.md H4: added mass of a sphere (0.5 rho V) and of prolate spheroids (Lamb's k1 axial,
-// k2 transverse, ../shared/data/added_mass/lamb_k_factors_prolate.csv) from the closed-body Morino
-// solver, with refinement series (FORMULATION.md 1.6 item 7).
+// docs/validation.md H4: added mass of a sphere (0.5 rho V) and of prolate spheroids (Lamb's k1 axial,
+// k2 transverse, tests/data/added_mass/lamb_k_factors_prolate.csv) from the closed-body Morino
+// solver, with refinement series (docs/theory.md 1.6 item 7).
 //
-// Sign (FORMULATION 1.6-7, checked here): for a body translating with unit velocity along e_j,
+// Sign (docs/theory.md 1.6-7, checked here): for a body translating with unit velocity along e_j,
 // dphi/dn = n_j and m_ij = -rho sum_k phi_k n_i,k S_k. For the sphere phi = -(a/2) cos(theta),
 // so m_11 = rho (a/2) int cos^2 dS = (2/3) pi rho a^3 = +0.5 rho V.
 #include <gtest/gtest.h>
@@ -41,16 +41,16 @@ TEST(AddedMassH4, SphereIsHalfTheDisplacedMass) {
                 "offdiag %.1e, asym %.1e, rot %.1e\n",
                 static_cast<int>(mesh.panels.size()), k, m(0, 0) / v, m(1, 1) / v, m(2, 2) / v,
                 offdiag, asym, m.block<3, 3>(3, 3).cwiseAbs().maxCoeff() / (m(0, 0) * a * a));
-    EXPECT_GT(k, prev);  // converges monotonically from below (FORMULATION: 0.4857/0.4962/0.4982)
+    EXPECT_GT(k, prev);  // converges monotonically from below (docs/theory.md 1.6: 0.4857/0.4962/0.4982)
     prev = k;
     if (n == 4) {
-      EXPECT_NEAR(k, 0.4857, 1e-3);  // FORMULATION 1.6-7, 96 panels
+      EXPECT_NEAR(k, 0.4857, 1e-3);  // docs/theory.md 1.6-7, 96 panels
     }
     if (n == 8) {
-      EXPECT_NEAR(k, 0.4962, 1e-3);  // FORMULATION 1.6-7, 384 panels
+      EXPECT_NEAR(k, 0.4962, 1e-3);  // docs/theory.md 1.6-7, 384 panels
     }
     if (n == 12) {
-      EXPECT_NEAR(k, 0.4982, 1e-3);  // FORMULATION 1.6-7, 864 panels
+      EXPECT_NEAR(k, 0.4982, 1e-3);  // docs/theory.md 1.6-7, 864 panels
     }
     if (n == 13) {
       EXPECT_NEAR(k, 0.5, 0.005);  // H4: within 1 % (asserted 1 % of 0.5) at 1014 panels
@@ -63,7 +63,7 @@ struct LambRow {
 };
 
 LambRow LambFactors(double l_over_d) {
-  const auto t = test::ReadCsv(test::SharedData("added_mass/lamb_k_factors_prolate.csv"));
+  const auto t = test::ReadCsv(test::TestData("added_mass/lamb_k_factors_prolate.csv"));
   const auto ld = t.Numbers("L_over_D"), k1 = t.Numbers("k1_formula"), k2 = t.Numbers("k2_formula"),
              kp = t.Numbers("kprime_formula");
   for (size_t i = 0; i < ld.size(); ++i)

@@ -1,8 +1,8 @@
-// VALIDATION.md H2 (closed-body solid angles) and H3 (sphere in a uniform stream) for the Morino
-// closed-body solver (solver/bem/closed_body.hpp) on cube-sphere meshes (FORMULATION.md 1.6
+// docs/validation.md H2 (closed-body solid angles) and H3 (sphere in a uniform stream) for the Morino
+// closed-body solver (solver/bem/closed_body.hpp) on cube-sphere meshes (docs/theory.md 1.6
 // items 5 and 6).
 //
-// Sign convention of H3 (derived, FORMULATION section 0): the body is at rest in a uniform stream
+// Sign convention of H3 (derived, docs/theory.md 0): the body is at rest in a uniform stream
 // U; the perturbation potential phi satisfies dphi/dn = -U.n on the body (n into the fluid, i.e.
 // outward), and the exact solution is phi = U a^3 cos(theta) / (2 r^2), i.e. on the surface
 // phi = +(U a / 2) cos(theta) with cos(theta) = (x . U) / (|x| |U|). The total velocity on the
@@ -22,7 +22,7 @@ namespace hf {
 namespace {
 
 // H2: sum_j D_j(P) = -4 pi inside (the closed surface subtends the full sphere, seen against the
-// outward normals) and 0 outside, to round-off with the exact kernels (FORMULATION 1.6 item 5:
+// outward normals) and 0 outside, to round-off with the exact kernels (docs/theory.md 1.6 item 5:
 // -12.566370614359 and 1e-16). With the automatic kernel (far-field expansions beyond 3 d) the
 // sums carry the expansion error instead (bound 2e-3, see below).
 TEST(ClosedBodyH2, DipoleSumIsMinusFourPiInsideAndZeroOutside) {
@@ -32,7 +32,7 @@ TEST(ClosedBodyH2, DipoleSumIsMinusFourPiInsideAndZeroOutside) {
   const std::vector<Vec3> outside = {Vec3(1.5, 0, 0), Vec3(0.9, 0.9, 0.9), Vec3(-3, 4, 1)};
   for (KernelMethod m : {KernelMethod::kExact, KernelMethod::kAuto}) {
     // kAuto: measured 2.1e-4 inside and 1.2e-3 outside at 864 panels. The point-dipole error
-    // beyond 8 d (1.2e-3 A/R^2 at 10 d, FORMULATION 1.4) is systematic in sign (the dropped
+    // beyond 8 d (1.2e-3 A/R^2 at 10 d, docs/theory.md 1.4) is systematic in sign (the dropped
     // second-moment term), so it accumulates over the far panels instead of averaging out.
     const double tol = m == KernelMethod::kExact ? 1e-12 : 2e-3;
     const auto in = AssembleInfluence(inside, panels, {}, m);
@@ -49,7 +49,7 @@ TEST(ClosedBodyH2, DipoleSumIsMinusFourPiInsideAndZeroOutside) {
 }
 
 // H2: at the control points sum_{j != i} D_ij -> -2 pi (the own panel supplies +2 pi from the
-// fluid side). FORMULATION 1.6 item 5: mean -6.2890 at 864 cube-sphere panels; it tends to
+// fluid side). docs/theory.md 1.6 item 5: mean -6.2890 at 864 cube-sphere panels; it tends to
 // -2 pi = -6.2832 under refinement (the control points lie inside the polyhedron, by O(h^2)).
 TEST(ClosedBodyH2, RowSumsAtControlPointsTendToMinusTwoPi) {
   double prev_dev = 1e9;
@@ -70,7 +70,7 @@ TEST(ClosedBodyH2, RowSumsAtControlPointsTendToMinusTwoPi) {
     EXPECT_LT(dev, prev_dev);  // converges monotonically to -2 pi
     prev_dev = dev;
     if (n == 12) {
-      EXPECT_NEAR(mean, -6.2890, 2e-4);  // FORMULATION 1.6-5 (equiangular cube-sphere)
+      EXPECT_NEAR(mean, -6.2890, 2e-4);  // docs/theory.md 1.6-5 (equiangular cube-sphere)
     }
   }
 }
@@ -112,7 +112,7 @@ SphereErrors SolveSphere(int n, KernelMethod method = KernelMethod::kAuto) {
   return e;
 }
 
-// H3: sphere in a uniform stream, refinement 96 / 384 / 864 / 1536 panels. FORMULATION 1.6 item 6
+// H3: sphere in a uniform stream, refinement 96 / 384 / 864 / 1536 panels. docs/theory.md 1.6 item 6
 // quotes max phi errors 6.7e-3, 2.0e-3, 1.3e-3 (x U a) for 96 / 384 / 864 panels.
 TEST(ClosedBodyH3, SphereInUniformStreamConverges) {
   std::vector<SphereErrors> runs;
@@ -130,7 +130,7 @@ TEST(ClosedBodyH3, SphereInUniformStreamConverges) {
     }
     std::printf("\n");
   }
-  // FORMULATION values (x 1.1): 6.7e-3 at 96 panels, 1.3e-3 at 864 (measured 6.65e-3, 8.6e-4).
+  // docs/theory.md 1.6 values (x 1.1): 6.7e-3 at 96 panels, 1.3e-3 at 864 (measured 6.65e-3, 8.6e-4).
   EXPECT_LT(runs[0].phi_max, 6.7e-3 * 1.1);
   EXPECT_LT(runs[2].phi_max, 1.3e-3 * 1.1);
   // Expected rate: second order in h for phi at the control points of constant-strength panels,

@@ -1,4 +1,4 @@
-// H5 (VALIDATION.md): lift slope of a high-aspect-ratio elliptic wing by the steady Morino solver
+// H5 (docs/validation.md): lift slope of a high-aspect-ratio elliptic wing by the steady Morino solver
 // (Z = 1, planar wake, pressure Kutta) vs lifting-line theory dC_L/dalpha = 2 pi / (1 + 2/AR).
 //
 // Mesh built here (not by the lead's mesher, which adds wakes only to propellers): a full-span
@@ -157,13 +157,13 @@ TEST(EllipticWing, LiftSlopeMatchesLiftingLine) {
   const double reference = 2 * kPi / (1 + 2 / ar);  // lifting line, elliptic loading: 5.0265 /rad
   std::printf("elliptic wing AR %.0f: C_L(2) %.5f C_L(4) %.5f (Morino %.5f) slope %.4f /rad, LL %.4f, ratio %.4f\n", ar,
               cl2, cl4, cl4_morino, slope, reference, slope / reference);
-  // H5: within 5 % of lifting-line theory (VALIDATION.md).
+  // H5: within 5 % of lifting-line theory (docs/validation.md).
   EXPECT_NEAR(slope / reference, 1.0, 0.05);
   // Symmetric section: C_L(alpha) linear through 0; C_L(4)/C_L(2) = 2 within 1 % (small-alpha linearity).
   EXPECT_NEAR(cl4 / cl2, 2.0, 0.02);
 }
 
-// Fast diagnostic of the surface-velocity differencing (FORMULATION 2.6): at 20 panels per side
+// Fast diagnostic of the surface-velocity differencing (docs/theory.md 2.6): at 20 panels per side
 // the pressure-integrated lift must agree with the circulation (Kutta-Joukowski) lift and with the
 // 40-per-side slope of LiftSlopeMatchesLiftingLine. Before the fix of the tangential-velocity
 // formula (inflow projected on a tangent with a normal component; straight chord instead of the

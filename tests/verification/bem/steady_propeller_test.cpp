@@ -1,6 +1,6 @@
-// H6 (VALIDATION.md): DTMB 4119 open water by the steady key-blade Morino solver
-// (FORMULATION.md 2.1-2.10) vs the PROPAN2020 inviscid panel results
-// (shared/data/dtmb4119/open_water_propan_inviscid_panel.csv, column KTP = blade thrust of all 3
+// H6 (docs/validation.md): DTMB 4119 open water by the steady key-blade Morino solver
+// (docs/theory.md 2.1-2.9, 2.11) vs the PROPAN2020 inviscid panel results
+// (studies/data/dtmb4119/open_water_propan_inviscid_panel.csv, column KTP = blade thrust of all 3
 // blades; PROPAN has a hub, we close the blade root with a root cap: hub not modelled).
 // Mesh: test::Dtmb4119() (tip cut 0.995), NC x MR cosine chordwise / half-cosine to the tip,
 // root cap (as studies/cases/dtmb4119_open_water.yaml) or, for the like-for-like comparison with
@@ -41,7 +41,7 @@ PanelMesh Mesh4119(int nc, int mr, bool hub = false, double revolutions = 3.0) {
 
 /// PROPAN blade K_T (KTP) and K_Q (KQP) by J.
 std::map<double, std::pair<double, double>> Propan() {
-  const test::CsvTable t = test::ReadCsv(test::SharedData("dtmb4119/open_water_propan_inviscid_panel.csv"));
+  const test::CsvTable t = test::ReadCsv(test::StudiesData("dtmb4119/open_water_propan_inviscid_panel.csv"));
   const auto j = t.Numbers("J"), kt = t.Numbers("KTP"), kq = t.Numbers("KQP");
   std::map<double, std::pair<double, double>> out;
   for (std::size_t i = 0; i < j.size(); ++i) out[j[i]] = {kt[i], kq[i]};
@@ -68,9 +68,9 @@ TEST(SteadyPropeller, Dtmb4119KtWithinPropan40x20) {
                 ipk.flow.kutta_iterations, ipk.flow.kutta_residual);
     // H6: inviscid K_T within 3 % of PROPAN (KTP) at J = 0.7-0.9.
     EXPECT_NEAR(ipk.kt_inviscid / kt_ref, 1.0, 0.03) << "J = " << J;
-    // Pressure Kutta converged: max |dCp_TE| < 1e-3 (FORMULATION 2.5).
+    // Pressure Kutta converged: max |dCp_TE| < 1e-3 (docs/theory.md 2.5).
     EXPECT_LT(ipk.flow.kutta_residual, 1e-3);
-    // Signs (DESIGN.md): K_T, K_Q > 0 for a propeller near design J; friction lowers K_T, raises K_Q.
+    // Signs (docs/conventions.md 4): K_T, K_Q > 0 for a propeller near design J; friction lowers K_T, raises K_Q.
     EXPECT_GT(ipk.kq_inviscid, 0.0);
     EXPECT_LT(ipk.kt, ipk.kt_inviscid);
     EXPECT_GT(ipk.kq, ipk.kq_inviscid);
@@ -126,7 +126,7 @@ TEST(SteadyPropeller, Dtmb4119GridConvergenceLong) {
   }
   const double change = std::abs(kt[2] / kt[1] - 1);
   std::printf("K_T change 40x20 -> 60x30 (%s): %.3f %%\n", hub ? "hub" : "root cap", 100 * change);
-  // H6 / FORMULATION 2.10: K_T change between the two finest grids < 0.5 %.
+  // H6 / docs/theory.md 2.11: K_T change between the two finest grids < 0.5 %.
   EXPECT_LT(change, 0.005);
  }
 }

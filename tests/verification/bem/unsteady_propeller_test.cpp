@@ -1,4 +1,4 @@
-// VALIDATION.md H7: the unsteady key-blade solver (solver/bem/unsteady_solver.hpp).
+// docs/validation.md H7: the unsteady key-blade solver (solver/bem/unsteady_solver.hpp).
 // 1. Uniform inflow through the unsteady solver reproduces the steady solver's K_T and K_Q (same
 //    mesh: wake panels of the step's angular length, no re-panelling) within 0.1 %.
 // 2. The total bearing force of an identical-blade propeller has only harmonics that are multiples

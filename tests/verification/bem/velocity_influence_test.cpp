@@ -1,5 +1,5 @@
 // Folded key-blade velocity-influence matrices A_xi, B_xi, W_xi (velocity_influence.hpp;
-// FORMULATION.md 1.5, 7.1; issue 4): (a) off-surface consistency with central differences of the
+// docs/theory.md 1.5, 7.1; paper eqs. 25-27): (a) off-surface consistency with central differences of the
 // folded discrete potential, (b) on-surface values on DTMB 4119 (normal component vs sigma,
 // tangential vs the grid-line surface velocity of surface_velocity.hpp), (c) Z = 1 folding vs the
 // closed-body AssembleVelocityInfluence.
@@ -126,7 +126,7 @@ TEST(VelocityInfluence, OffSurfaceGradientMatchesFiniteDifferences) {
   }
   std::printf("(a) off-surface grad phi vs central FD of the folded potential, %zu points: mean %.2e max %.2e (rel.)\n",
               pts.size(), mean, worst);
-  // Reference 0 (same discrete potential); tolerance 1e-6 relative per point (brief).
+  // Reference 0 (same discrete potential); tolerance 1e-6 relative per point.
   EXPECT_LT(worst, 1e-6);
 }
 
@@ -163,7 +163,7 @@ NormalError NormalComponentError(const Solved& s) {
 }
 
 // (b1) n . grad phi at the collocation points vs sigma = dphi/dn. The on-surface normal derivative
-// of the discrete potential is hypersingular (FORMULATION 2.6): with the fluid-side self terms the
+// of the discrete potential is hypersingular (docs/theory.md 2.6): with the fluid-side self terms the
 // own panel gives exactly sigma_i / 2, the other half must come from the neighbours' vortex rings,
 // whose constant-strength discretisation error is O(panel size x curvature of phi) locally.
 // Measured (|V_in| units): all panels mean 0.0083 / 0.0082 (20x10 / 40x20), max 0.10 / 0.15 (at
@@ -187,7 +187,7 @@ TEST(VelocityInfluence, Dtmb4119NormalComponentConvergesToSigma) {
 // (b2) Tangential velocity vs the grid-line surface velocity q (SurfaceVelocity = SteadyFlow::
 // velocity, whose perturbation part is grad_s phi) on the surface panels away from the LE, TE, root
 // and tip (ring indices K/8..3K/8 and 5K/8..7K/8, strips 1..MR-2).
-// Finding: with the FORMULATION 1.5 self term (grad D_ii = vortex-ring value) the matrices give
+// Finding: with the docs/theory.md 1.5 self term (grad D_ii = vortex-ring value) the matrices give
 // the principal value of the tangential dipole velocity: at the centroid the two vortex lines on
 // opposite edges of a panel induce no tangential velocity, so the local jump term
 // (1/2) grad_s phi of the dipole sheet (strength phi) is absent. Measured: (grad phi)_t . grad_s phi

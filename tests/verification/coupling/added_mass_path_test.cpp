@@ -1,7 +1,7 @@
-// VALIDATION.md C2: rigid translation of a sphere and of prolate spheroids through the coupling path
+// docs/validation.md C2: rigid translation of a sphere and of prolate spheroids through the coupling path
 // (T from "structural" node velocities to panel normal velocities, C = A^-1 B, M^h = -rho T^T S C T,
 // solver/coupling/hydro_matrices.hpp) gives the exact added mass: sphere 0.5 rho V, spheroid Lamb's
-// k1 (axial) and k2 (transverse) (../shared/data/added_mass/lamb_k_factors_prolate.csv, *_formula
+// k1 (axial) and k2 (transverse) (tests/data/added_mass/lamb_k_factors_prolate.csv, *_formula
 // columns). Also: the lumped added mass (paper eq. 43) conserves each direction's total to
 // round-off, and the three ways of getting r_d^T M^h r_d (lumped totals, the consistent product
 // M^h r_d, the reduced consistent matrix) agree.

@@ -1,7 +1,7 @@
-// The velocity operator of the hydrodynamic damping (solver/coupling/hydro_matrices.hpp; seed paper
+// The velocity operator of the hydrodynamic damping (solver/coupling/hydro_matrices.hpp; Young (2007)
 // eqs. 25-27, 36, 44): QC sigma = q . grad phi_e at the collocation points with grad phi_e from the
 // folded velocity matrices, C_xi = (A_xi C - B_xi)/(4 pi) + (1/2) G_s C. Reference: the same
-// gradient by surface differentiation of phi_e = C sigma (FORMULATION 2.6, the pressure path of the
+// gradient by surface differentiation of phi_e = C sigma (docs/theory.md 2.6, the pressure path of the
 // steady solver) plus the normal part sigma n: grad phi = G_s phi + sigma n. The two are
 // different discretisations of one quantity (the principal-value A_xi self term converges to the
 // half jump only under refinement, velocity_influence.hpp), so the reference is met within a

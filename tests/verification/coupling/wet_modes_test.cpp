@@ -1,8 +1,8 @@
-// Wet modes (seed paper eq. 48; solver/coupling/wet_modes.hpp) of the two coupled validation cases:
-// - VALIDATION.md C1: the cantilever elliptic hydrofoil of S3 (studies/cases/elliptic_hydrofoil_modes.yaml)
+// Wet modes (Young (2007) eq. 48; solver/coupling/wet_modes.hpp) of the two coupled validation cases:
+// - docs/validation.md C1: the cantilever elliptic hydrofoil of S3 (studies/cases/elliptic_hydrofoil_modes.yaml)
 //   in still water, root plane a rigid wall, lumped (paper eq. 43) and consistent added mass, against
 //   the strip-theory beam values of paper eq. 52 (2-D added mass pi rho a^2 per unit span);
-// - VALIDATION.md C3: the DTMB 4119 blade (studies/cases/dtmb4119_hydroelastic.yaml) through the full
+// - docs/validation.md C3: the DTMB 4119 blade (studies/cases/dtmb4119_hydroelastic.yaml) through the full
 //   steady hydroelastic pipeline RunPropellerHydroelastic: wet/dry ratios, the deformed-blade
 //   iteration, load and added-mass conservation; and the soft (15 GPa) blade of C4 for the trends.
 // Every assertion names its reference and tolerance; all numbers are printed with "[C1]" / "[C3]".
@@ -40,7 +40,7 @@ double Seconds(std::chrono::steady_clock::time_point t0) {
 // ------------------------------------------------------------------------------------------------
 
 // Paper eq. 52 (beam with the 2-D added mass pi rho a^2): wet bending modes 1 and 2 [Hz], and the
-// wet/dry ratio 0.350 (VALIDATION C1: frequencies within 5 %, ratio within 0.03).
+// wet/dry ratio 0.350 (docs/validation.md C1: frequencies within 5 %, ratio within 0.03).
 constexpr double kEq52[2] = {6.21, 38.92};
 constexpr double kEq52Ratio = 0.350;
 constexpr double kRhoWater = 1000.0;
@@ -83,7 +83,7 @@ FoilWet SolveFoil(int nc, int mr, bool root_wall, int basis, int num_modes = 6) 
   o.Validate();
   const PanelMesh panels = BuildPanelMesh(surface, o);
   const SolidMesh solid = BuildSolidMesh(surface, panels, o);
-  const IsotropicMaterial mat(72e9, 0.3, 2800);  // VALIDATION S3: E [Pa], nu, rho_s [kg/m^3]
+  const IsotropicMaterial mat(72e9, 0.3, 2800);  // docs/validation.md S3: E [Pa], nu, rho_s [kg/m^3]
   const Assembler as(solid, mat);
   const SparseMatrix K = as.Stiffness(), M = as.Mass();
   r.dofs = as.dofs().num_free();
@@ -163,7 +163,7 @@ TEST(WetModesC1, EllipticHydrofoilInWaterVsEq52) {
   ASSERT_GE(r.wet_of_dry.size(), 2u);
   PrintFoil(r);
   for (int k = 0; k < 2; ++k) {
-    // Modes 1 and 2 of the clamped foil are bending 1 and bending 2 in air (VALIDATION S3) and in
+    // Modes 1 and 2 of the clamped foil are bending 1 and bending 2 in air (docs/validation.md S3) and in
     // water: label by ClassifyMode, dry and paired wet mode.
     EXPECT_EQ(r.dry_type[k], ModeType::kBending) << "dry mode " << k + 1;
     EXPECT_EQ(r.wet_type[r.wet_of_dry[k]], ModeType::kBending) << "wet mode paired with dry mode " << k + 1;
@@ -191,7 +191,7 @@ TEST(WetModesC1, EllipticHydrofoilInWaterVsEq52) {
               r.consistent.basis, r.consistent.mass_conditioning);
   // C1 target: bending mode 2 (lumped) within 5 % of eq. 52's 38.92 Hz (measured 40.59 Hz, +4.3 %).
   EXPECT_NEAR(f2 / kEq52[1], 1.0, 0.05);
-  // C1 target 5 % not met: measured +5.3 %, see issue 5 closing note; guard against regression.
+  // C1 target 5 % not met: measured +5.3 % (docs/validation.md, known gaps); guard against regression.
   // (KnownMissMode1: bending mode 1 lumped vs eq. 52's 6.21 Hz; measured 6.539 Hz.)
   EXPECT_NEAR(f1 / kEq52[0], 1.0, 0.06) << "KnownMissMode1 regression guard";
   // Lumped vs consistent (reported above): for the heave-dominated bending mode 1 the consistent
@@ -317,7 +317,7 @@ struct PropellerRun {
 PropellerRun RunDtmb4119(double youngs_modulus, int consistent_basis) {
   const auto t0 = std::chrono::steady_clock::now();
   const PropellerMeshes& m = Dtmb4119Meshes();
-  const IsotropicMaterial mat(youngs_modulus, 0.33, 2800);  // issue 5: model-scale aluminium (nu, rho_s)
+  const IsotropicMaterial mat(youngs_modulus, 0.33, 2800);  // model-scale aluminium (Young 2007, sect. 5)
   PropellerHydroelasticOptions o;                           // the case file's values
   o.advance_ratio = 0.833;
   o.rpm = 1050;
@@ -388,7 +388,7 @@ void PrintPropeller(const char* label, const PropellerRun& p) {
 }
 
 TEST(WetModesC3, Dtmb4119AluminiumAndSoftBlade) {
-  const PropellerRun alu = RunDtmb4119(75e9, 30);  // issue 5 / VALIDATION C3: E = 75 GPa
+  const PropellerRun alu = RunDtmb4119(75e9, 30);  // docs/validation.md C3: E = 75 GPa
   PrintPropeller("DTMB 4119, E 75 GPa", alu);
   const PropellerHydroelasticResult& r = alu.r;
   ASSERT_TRUE(r.status.ok()) << r.status.message;  // the pipeline and the deformed-blade iteration settle
@@ -396,7 +396,7 @@ TEST(WetModesC3, Dtmb4119AluminiumAndSoftBlade) {
   ASSERT_EQ(r.wet.frequencies_hz.size(), 6);
   ASSERT_EQ(r.wet_consistent.frequencies_hz.size(), 6);
 
-  // Wet/dry of each MAC-paired mode in (0.3, 0.8): VALIDATION C3 asks only to report; the paper
+  // Wet/dry of each MAC-paired mode in (0.3, 0.8): docs/validation.md C3 asks only to report; the paper
   // reports about 50 % reduction for the similar DTMB 4148 (trend check; lead measured 0.523 for mode 1).
   for (int k = 0; k < 6; ++k) {
     EXPECT_GT(alu.ratio(k), 0.3) << "mode " << k + 1;

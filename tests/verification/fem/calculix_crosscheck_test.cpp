@@ -1,4 +1,4 @@
-// CalculiX cross-check (FORMULATION.md 5.4): the identical mesh written with WriteCalculixInp, solved
+// CalculiX cross-check (docs/theory.md 5.4): the identical mesh written with WriteCalculixInp, solved
 // by ccx (*FREQUENCY) and by SolveModal; the first 6 frequencies must agree to 0.5 % (same elements,
 // same integration rules: C3D20R 2x2x2 stiffness, C3D15 wedges). Skipped when ccx is not on PATH.
 #include <gtest/gtest.h>
@@ -98,7 +98,7 @@ SparseMatrix StiffnessRuleMass(const Assembler& as) {
 }
 
 // Compares the first 6 frequencies of ccx and SolveModal on `mesh`. Two checks:
-// 1. our consistent mass (3x3x3 for C3D20R, 18 points for C3D15, FORMULATION 5.1/5.3) against
+// 1. our consistent mass (3x3x3 for C3D20R, 18 points for C3D15, docs/theory.md 5.1/5.3) against
 //    ccx: within `tol` (0.5 %; CalculiX integrates the C3D20R and C3D15 mass with the reduced
 //    stiffness rule, which shifts the higher modes of coarse meshes by up to ~0.5 %);
 // 2. the same stiffness with the mass integrated by the stiffness rule, i.e. CalculiX's
@@ -153,7 +153,7 @@ TEST(CalculixCrossCheck, EllipticHydrofoil20x20) {
 TEST(CalculixCrossCheck, Dtmb4119Blade20x10) {
   if (!HaveCcx()) GTEST_SKIP() << "ccx (CalculiX) not on PATH: install calculix-ccx to run this cross-check";
   const PropellerSurface surface(test::Dtmb4119());
-  // chordwise_panels 20, spanwise_panels 10; aluminium E 75 GPa, nu 0.33, rho 2800 (issue 3).
+  // chordwise_panels 20, spanwise_panels 10; aluminium E 75 GPa, nu 0.33, rho 2800 (Young 2007, sect. 5).
   const SolidMesh mesh = test::MeshOf(surface, 10, 10, FeElement::kHex20R, Spacing::kCosine);
   Compare(mesh, CalculixJob{75e9, 0.33, 2800, 10}, "dtmb4119");
 }

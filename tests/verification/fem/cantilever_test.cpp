@@ -1,4 +1,4 @@
-// VALIDATION.md S2: straight cantilever, rectangular section, C3D20R with 2 elements across the
+// docs/validation.md S2: straight cantilever, rectangular section, C3D20R with 2 elements across the
 // width and one layer through the thickness: static tip deflection vs Timoshenko beam theory and
 // the first three bending frequencies vs Euler-Bernoulli, with refinement convergence.
 #include <gtest/gtest.h>

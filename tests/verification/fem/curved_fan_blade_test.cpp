@@ -1,6 +1,6 @@
-// VALIDATION.md S4: Olson & Lindberg (1968) cylindrically curved cantilever plate ("fan blade"),
+// docs/validation.md S4: Olson & Lindberg (1968) cylindrically curved cantilever plate ("fan blade"),
 // clamped along one curved edge; measured frequencies from
-// shared/data/plate_vibration/olson_lindberg_1968_curved_fan_blade.yaml. Geometry and material of
+// studies/data/plate_vibration/olson_lindberg_1968_curved_fan_blade.yaml. Geometry and material of
 // studies/cases/curved_fan_blade.yaml; one layer of C3D20R, uniform chordwise spacing.
 #include <gtest/gtest.h>
 
@@ -56,8 +56,8 @@ TEST(CurvedFanBladeS4, SevenModesVsMeasuredAndFirstOrderConvergence) {
     std::printf("S4 %4d %9.1f %9.2f %+7.2f %%  %s\n", k + 1, kMeasured[k], fine[k], 100 * err,
                 std::abs(err) < 0.05 ? "yes" : "no");
     // Reference: measured frequency of mode k + 1 (Olson & Lindberg 1968), sorted order = measured
-    // order; tolerance 10 % (issue 3 acceptance; VALIDATION S4 asks 5 %, reported below).
-    EXPECT_NEAR(fine[k], kMeasured[k], 0.10 * kMeasured[k]) << "mode " << k + 1;
+    // order; tolerance 5 % (docs/validation.md S4; today -4.0 % .. +2.9 %).
+    EXPECT_NEAR(fine[k], kMeasured[k], 0.05 * kMeasured[k]) << "mode " << k + 1;
   }
   std::printf("S4 spread of the errors: %+.2f %% .. %+.2f %%; within 5 %%: %d of 7 (modes %s)\n", 100 * lo, 100 * hi,
               within5, met.c_str());
@@ -67,7 +67,7 @@ TEST(CurvedFanBladeS4, SevenModesVsMeasuredAndFirstOrderConvergence) {
   std::printf("S4 modes 7, 8 on the finest mesh: %.2f, %.2f Hz (%.2f %% apart)\n", fine[6], fine[7],
               100 * (fine[7] / fine[6] - 1));
 
-  // Convergence under refinement (VALIDATION note: one layer of Hex20R converges at roughly first
+  // Convergence under refinement (docs/validation.md S4: one layer of Hex20R converges at roughly first
   // order in the in-plane size). Observed order p from three meshes with ratio r: assumes
   // f(h) = f* + C h^p; for n = 10, 20, 30 solve (f1 - f2)/(f2 - f3) = (1 - 2^-p)/(2^-p - 3^-p).
   for (int k = 0; k < 7; ++k) {
@@ -88,7 +88,7 @@ TEST(CurvedFanBladeS4, SevenModesVsMeasuredAndFirstOrderConvergence) {
     EXPECT_GT(d1, 0) << "mode " << k + 1;
     EXPECT_GT(d2, 0) << "mode " << k + 1;
     EXPECT_LT(d2, d1) << "mode " << k + 1;
-    // Observed order roughly first (VALIDATION S4 note): 0.7 < p < 1.6 (p measured 0.93-1.42 for
+    // Observed order roughly first (docs/validation.md S4 note): 0.7 < p < 1.6 (p measured 0.93-1.42 for
     // modes 1-5 and 7). Mode 6 converges faster (p = 2.7 on these meshes) and is only reported.
     if (k != 5) {
       EXPECT_GT(p, 0.7) << "mode " << k + 1;

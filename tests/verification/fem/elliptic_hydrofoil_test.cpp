@@ -1,4 +1,4 @@
-// VALIDATION.md S3: cantilever elliptic hydrofoil in air (seed paper sect. 4.2, eq. 51). Geometry
+// docs/validation.md S3: cantilever elliptic hydrofoil in air (Young (2007) sect. 4.2, eq. 51). Geometry
 // and material of studies/cases/elliptic_hydrofoil.yaml; one layer of C3D20R (+ C3D15 wedges at the
 // sharp LE and TE), clamped root. The bending modes are picked by ClassifyMode (span +y, thickness
 // +z), not by index: modes 3+ include twist and edgewise modes.
@@ -17,7 +17,7 @@ constexpr double kEq51[2] = {17.73, 111.06};
 
 TEST(EllipticHydrofoilS3, BendingModesVsEq51AndRefinement) {
   const FoilSurface surface(test::EllipticHydrofoil());
-  const IsotropicMaterial mat(72e9, 0.3, 2800);  // E [Pa], nu, rho [kg/m^3] (VALIDATION S3)
+  const IsotropicMaterial mat(72e9, 0.3, 2800);  // E [Pa], nu, rho [kg/m^3] (docs/validation.md S3)
   struct Mesh {
     int nc, nr;  // elements chordwise (= chordwise_panels / 2), spanwise (= spanwise_panels)
   };
@@ -42,7 +42,7 @@ TEST(EllipticHydrofoilS3, BendingModesVsEq51AndRefinement) {
   // The case mesh 20 x 20 (chordwise_panels 40, spanwise_panels 20) and the finest mesh.
   for (int i : {1, 2})
     for (int k = 0; k < 2; ++k) {
-      // Reference: eq. 51 (17.73 Hz, 111.06 Hz); tolerance 3 % (VALIDATION S3; the clamped 3-D
+      // Reference: eq. 51 (17.73 Hz, 111.06 Hz); tolerance 3 % (docs/validation.md S3; the clamped 3-D
       // solid is ~1.5-2 % stiffer than the beam).
       EXPECT_NEAR(f[i][k], kEq51[k], 0.03 * kEq51[k]) << "mesh " << i << " bending mode " << k + 1;
     }

@@ -1,5 +1,5 @@
 /// \file fem_cases.hpp
-/// \brief Geometries and helpers shared by the structural validation tests (VALIDATION.md S3-S5,
+/// \brief Geometries and helpers shared by the structural validation tests (docs/validation.md S3-S5,
 /// CalculiX cross-check): the foils of studies/cases/{elliptic_hydrofoil,twisted_plate,
 /// curved_fan_blade}.yaml, their solid meshes, and a modal solve with mode labels.
 #pragma once

@@ -1,4 +1,4 @@
-// VALIDATION.md S7: HHT-alpha on a single-DOF oscillator (order 2, spectral radius, energy) and a
+// docs/validation.md S7: HHT-alpha on a single-DOF oscillator (order 2, spectral radius, energy) and a
 // small FE model (energy conservation for alpha = 0, extra diagonal terms).
 #include "solver/fem/hht.hpp"
 
@@ -38,7 +38,7 @@ TEST(HhtS7, GlobalErrorOrderTwo) {
     const double order = std::log2(e1 / e2);
     std::printf("S7 alpha=%.4f: error(dt=1/200) = %.3e, error(dt=1/400) = %.3e, observed order %.3f\n", alpha, e1, e2,
                 order);
-    // Reference: second-order accuracy (FORMULATION 8: 2.00, 1.99, 1.98); tolerance 2 +/- 0.1 (S7).
+    // Reference: second-order accuracy (docs/theory.md 8: 2.00, 1.99, 1.98); tolerance 2 +/- 0.1 (S7).
     EXPECT_NEAR(order, 2.0, 0.1) << "alpha = " << alpha;
   }
 }

@@ -1,6 +1,8 @@
-// VALIDATION.md S1: patch tests on distorted meshes. A linear displacement field is imposed on the
+// docs/validation.md S1: patch tests on distorted meshes. A linear displacement field is imposed on the
 // boundary nodes; the interior displacements must be exact and the stress constant (1e-10 rel.).
 #include <gtest/gtest.h>
+
+#include <ostream>
 
 #include "solver/fem/assembler.hpp"
 #include "solver/fem/box_mesh.hpp"
@@ -15,6 +17,8 @@ struct PatchCase {
   FeElement kind;
   const char* name;
 };
+/// Prints the element name, so gtest and ctest show "C3D20" instead of the object's bytes.
+void PrintTo(const PatchCase& c, std::ostream* os) { *os << c.name; }
 
 class PatchTest : public ::testing::TestWithParam<PatchCase> {};
 
@@ -47,7 +51,7 @@ TEST_P(PatchTest, LinearFieldReproducedOnDistortedMesh) {
   const StaticResult r = SolveStatic(K, as.PrescribedLoad(exact));
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   const Eigen::VectorXd u = as.dofs().Expand(r.u, &exact);
-  // Reference: exact linear field; tolerance 1e-10 relative to max |u| (VALIDATION S1).
+  // Reference: exact linear field; tolerance 1e-10 relative to max |u| (docs/validation.md S1).
   EXPECT_LT((u - exact).cwiseAbs().maxCoeff(), 1e-10 * exact.cwiseAbs().maxCoeff()) << c.name;
   // Reference stress: D * eps with eps = sym(A) in Voigt order (engineering shear).
   Vector6d eps;

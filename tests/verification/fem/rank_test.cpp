@@ -1,4 +1,4 @@
-// Reduced-integration rank checks (FORMULATION.md 5.2, pitfall 5; issue 3 acceptance): the standard
+// Reduced-integration rank checks (docs/theory.md 5.2 and 12, pitfall 5): the standard
 // one-layer C3D20R blade meshes have a positive-definite clamped stiffness, a strip one element wide
 // in two directions is refused by MeshOptions::Validate, and the solver flags such a strip when
 // one is built anyway (BuildBoxMesh does not validate).
@@ -17,7 +17,7 @@ namespace {
 
 TEST(RankC3D20R, StandardDtmb4119MeshesArePositiveDefinite) {
   const PropellerSurface surface(test::Dtmb4119());
-  const IsotropicMaterial mat(75e9, 0.33, 2800);  // aluminium (issue 3)
+  const IsotropicMaterial mat(75e9, 0.33, 2800);  // aluminium (Young 2007, sect. 5)
   struct Mesh {
     int nc, nr;  // elements chordwise (chordwise_panels / 2), spanwise
   };
@@ -55,7 +55,7 @@ TEST(RankC3D20R, OneElementWideStripIsRefused) {
     o.Validate();
     ADD_FAILURE() << "spanwise_panels = 1 with one hex20r layer was accepted";
   } catch (const InputError& e) {
-    // Reference: MeshOptions::Validate rule (FORMULATION 5.2): key and reason named.
+    // Reference: MeshOptions::Validate rule (docs/theory.md 5.2): key and reason named.
     EXPECT_EQ(e.key(), "mesh.spanwise_panels");
     EXPECT_NE(std::string(e.what()).find("spurious"), std::string::npos) << e.what();
   }
@@ -85,7 +85,7 @@ TEST(RankC3D20R, SolverFlagsStripOneElementWideInTwoDirections) {
   const Assembler as(strip, mat);
   const Eigen::VectorXd g = as.BodyLoad(Eigen::Vector3d(0, 0, -9.81 * 2700));
   const StaticResult st = SolveStatic(as.Stiffness(), g);
-  // Reference: FORMULATION 5.2 -- a 4x1x1 C3D20R strip clamped at one end has 4 zero-energy modes
+  // Reference: docs/theory.md 5.2 -- a 4x1x1 C3D20R strip clamped at one end has 4 zero-energy modes
   // (singular K): a non-ok status with a message, not a crash.
   EXPECT_FALSE(st.status.ok());
   EXPECT_FALSE(st.status.message.empty());

@@ -1,5 +1,5 @@
-// VALIDATION.md S6: slender uniform cantilever rotating about an axis through its root,
-// perpendicular to it (FORMULATION.md 6). Southwell: omega^2 = omega_0^2 + a Omega^2 with
+// docs/validation.md S6: slender uniform cantilever rotating about an axis through its root,
+// perpendicular to it (docs/theory.md 6). Southwell: omega^2 = omega_0^2 + a Omega^2 with
 // a = 1.192 for the first flapwise mode (motion along the shaft axis) and a - 1 = 0.192 for the
 // first lead-lag (in-plane) mode, where spin softening -Omega^2 M_P removes 1. Second flap mode
 // a = 6.48 reported (and checked loosely). C3D20 (full integration), 40 elements along the length.
@@ -112,11 +112,11 @@ TEST(SouthwellS6, FlapAndLeadLagCoefficients) {
   (void)w_flap2;
 
   // Reference: Southwell coefficient of the first flap mode of a uniform cantilever, hub radius 0:
-  // 1.192 (FORMULATION 6, VALIDATION S6); tolerance +/- 0.02.
+  // 1.192 (docs/theory.md 6, docs/validation.md S6); tolerance +/- 0.02.
   EXPECT_NEAR(f1.a, 1.192, 0.02);
   // Reference: lead-lag a - 1 = 0.192 (spin softening -Omega^2 M_P); tolerance +/- 0.02.
   EXPECT_NEAR(l1.a, 0.192, 0.02);
-  // Reference: second flap mode 6.48 (FORMULATION 6); tolerance +/- 0.1 (informative, not in S6).
+  // Reference: second flap mode 6.48 (docs/theory.md 6); tolerance +/- 0.1 (informative, not in S6).
   EXPECT_NEAR(f2.a, 6.48, 0.1);
   // Southwell's form is linear in Omega^2: a free-intercept fit gives the same slope (0.5 %).
   EXPECT_NEAR(f1.a_free, f1.a, 5e-3 * f1.a);

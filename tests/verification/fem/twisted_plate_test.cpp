@@ -1,4 +1,4 @@
-// VALIDATION.md S5: 30 deg pre-twisted cantilever plate (seed paper sect. 4.1, Fig. 7), geometry and
+// docs/validation.md S5: 30 deg pre-twisted cantilever plate (Young (2007) sect. 4.1, Fig. 7), geometry and
 // material of studies/cases/twisted_plate.yaml. Element study: Hex8 (C3D8), Hex8I (C3D8I), Hex20
 // (C3D20) and Hex20R (C3D20R) on 10 x 10 x 1 elements (chordwise_panels 20, spanwise_panels 10,
 // uniform chordwise spacing), plus a C3D20R refinement series. The paper's measured values are not
@@ -73,7 +73,7 @@ TEST(TwistedPlateS5, ElementStudyAndRefinement) {
                        std::to_string(hex20[k]) + ", C3D20R " + std::to_string(hex20r[k]) + ", converged " +
                        std::to_string(converged[k]));
   }
-  // Reference: seed paper Fig. 7 -- C3D8 (full 2x2x2, one layer) shear-locks: lambda_1 more than
+  // Reference: Young (2007) Fig. 7 -- C3D8 (full 2x2x2, one layer) shear-locks: lambda_1 more than
   // 10 % above the converged value.
   EXPECT_GT(hex8[0], 1.10 * converged[0]);
   for (int k = 0; k < 5; ++k) {

@@ -1,5 +1,5 @@
 // Semi-analytic wet-frequency sensitivities of the DTMB 4119 blade against central differences of
-// eigen-solves (issue 7 acceptance: 1e-4 relative for pitch, skew and thickness variables).
+// eigen-solves (acceptance: 1e-4 relative for pitch, skew and thickness variables).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -45,7 +45,7 @@ double MaxRelativeError(const FrequencyGradient& g) {
   return e;
 }
 
-// Issue 7 acceptance: the semi-analytic wet-frequency gradient (eigenvalue sensitivity with the
+// Acceptance: the semi-analytic wet-frequency gradient (eigenvalue sensitivity with the
 // assembled K_eff and M + M^Lh differenced at the perturbed geometry, no eigen-solve there) agrees
 // with central differences of the eigen-solved, MAC-tracked wet frequencies within 1e-4 relative,
 // for a pitch, a skew and a thickness variable of the DTMB 4119 (aluminium, 1050 rpm, J 0.833,
