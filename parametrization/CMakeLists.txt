@@ -1,7 +1,13 @@
 # hf_param: geometry and meshing, no physics. Depends on Eigen only (plus the foundation utilities
 # in core/, which every layer uses).
 add_library(hf_param
+  core/append_file.cpp
   core/atomic_file.cpp
+  core/exception_status.cpp
+  core/finite_output.cpp
+  core/output_folder.cpp
+  core/process.cpp
+  core/run_lock.cpp
   core/quadrature.cpp
   geometry/interpolation.cpp
   geometry/section.cpp

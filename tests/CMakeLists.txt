@@ -65,6 +65,19 @@ add_test(NAME repo.guard_finds_planted_references
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/repo/check_self_contained.py --self-test)
 set_tests_properties(repo.self_contained repo.guard_finds_planted_references PROPERTIES LABELS unit)
 
+# Mutation fuzzer of the case loader and mesher (tests/fuzz/fuzz_cases.py): a short deterministic
+# run of mutants of the shipped cases through `hydroflex check` (and some through `run` as
+# analysis mesh); fails on any exit code 1, crash, hang, non-finite output or unnamed exit-2
+# message. studies/ is added before tests/, so the target is known here. Measured (800 mutants,
+# Release, 2 cores shared with two builds and a second fuzz run): 72 s wall, 41 s CPU.
+if(TARGET hydroflex)
+  add_test(NAME fuzz.check_short
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_cases.py
+                   --hydroflex $<TARGET_FILE:hydroflex> --seed 1 --count 800 --jobs 1
+                   --timeout 20 --findings ${CMAKE_CURRENT_BINARY_DIR}/fuzz_findings --progress 30)
+  set_tests_properties(fuzz.check_short PROPERTIES LABELS fuzz TIMEOUT 300)
+endif()
+
 if(HF_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()

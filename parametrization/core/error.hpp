@@ -1,5 +1,6 @@
 /// \file error.hpp
-/// \brief The two exception channels of hydroflex (docs/conventions.md 9.2).
+/// \brief The two exception channels of hydroflex (docs/conventions.md 9.2), and the writers'
+/// refusal of a non-finite value (NonFiniteOutput, an hf::Error).
 ///
 /// - hf::Error: a broken precondition or internal inconsistency (HF_VERIFY, always on).
 /// - hf::InputError: bad user input, carrying the key path of the offending input (for example
@@ -11,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace hf {
 
@@ -18,6 +20,24 @@ namespace hf {
 class Error : public std::runtime_error {
  public:
   explicit Error(const std::string& what) : std::runtime_error(what) {}
+};
+
+/// A writer refused a value that is not finite (NaN or Inf): a run never writes one
+/// (docs/conventions.md 7). file() is the file that was being written, field() the field, column
+/// or key, where() the first bad row, element or index ("" when not applicable). The run ends with
+/// status numerical_error (exit 3) and this message in summary.json.
+class NonFiniteOutput : public Error {
+ public:
+  NonFiniteOutput(std::string file, std::string field, std::string where)
+      : Error("non-finite value in " + file + ": " + field + (where.empty() ? "" : " at " + where) +
+              " (a run never writes NaN or Inf)"),
+        file_(std::move(file)), field_(std::move(field)), where_(std::move(where)) {}
+  const std::string& file() const { return file_; }
+  const std::string& field() const { return field_; }
+  const std::string& where() const { return where_; }
+
+ private:
+  std::string file_, field_, where_;
 };
 
 /// Invalid input. key() is the dotted key path of the offending input ("" when unknown).

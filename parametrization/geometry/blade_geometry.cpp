@@ -110,9 +110,11 @@ void FoilParams::Validate() const {
                  "an elliptic planform has zero tip chord: tip_cut must be < 1 (e.g. 0.99)");
   HF_INPUT_CHECK(thickness >= 0, kFoil + "thickness", "thickness = " << thickness << " m must be >= 0");
   const double t0c = thickness > 0 ? thickness / chord : thickness_over_chord;
-  HF_INPUT_CHECK(t0c > 0 && t0c < 1,
+  // Lower limit 1e-4: a thinner section gives solid elements of aspect ratio > 1e4 whose
+  // Jacobians (and volumes) are round-off; the thinnest plates of interest are ~1e-3.
+  HF_INPUT_CHECK(t0c >= 1e-4 && t0c < 1,
                  thickness > 0 ? kFoil + "thickness" : kFoil + "thickness_over_chord",
-                 "t0/c = " << t0c << " must lie in (0, 1) (t0 >= chord or t0 <= 0)");
+                 "t0/c = " << t0c << " must lie in [1e-4, 1) (t0 >= chord, or thinner than 1e-4 c)");
   HF_INPUT_CHECK(std::abs(camber_over_chord) < 0.25, kFoil + "camber_over_chord",
                  "camber_over_chord = " << camber_over_chord << " is outside (-0.25, 0.25)");
   HF_INPUT_CHECK(std::abs(twist_deg) <= 90, kFoil + "twist_deg",

@@ -185,9 +185,13 @@ double SectionShape::Camber(double x) const {
 double SectionShape::CamberHeight(double x, double fc) const {
   if (meanline_ == MeanlineForm::kCircularArc) {
     if (fc == 0.0) return 0.0;
-    const double R = (0.25 + fc * fc) / (2.0 * fc);  // arc through (0,0), (1,0), (0.5, fc)
-    const double d = x - 0.5;
-    return std::copysign(std::sqrt(R * R - d * d) - (std::abs(R) - std::abs(fc)), fc);
+    // Arc through (0,0), (1,0) and (0.5, fc) of radius R = (1/4 + fc^2) / (2 |fc|):
+    // y = |fc| - (R - sqrt(R^2 - d^2)), written with q = d / R so that a tiny camber (R -> inf)
+    // neither overflows R^2 nor cancels: R - sqrt(R^2 - d^2) = d q / (1 + sqrt(1 - q^2)).
+    const double a = std::abs(fc);
+    const double R = (0.25 + a * a) / (2.0 * a);
+    const double d = x - 0.5, q = d / R;
+    return std::copysign(a - d * q / (1.0 + std::sqrt(1.0 - q * q)), fc);
   }
   return fc * Camber(x);
 }
@@ -198,9 +202,9 @@ double SectionShape::CamberSlope(double x, double fc) const {
     case MeanlineForm::kParabolic: return fc * 4.0 * (1.0 - 2.0 * x);
     case MeanlineForm::kCircularArc: {
       if (fc == 0.0) return 0.0;
-      const double R = std::abs((0.25 + fc * fc) / (2.0 * fc));
-      const double d = x - 0.5;
-      return (fc < 0 ? -1.0 : 1.0) * (-d / std::sqrt(R * R - d * d));
+      const double a = std::abs(fc);
+      const double q = (x - 0.5) / ((0.25 + a * a) / (2.0 * a));  // d / R, as in CamberHeight
+      return (fc < 0 ? -1.0 : 1.0) * (-q / std::sqrt(1.0 - q * q));
     }
     case MeanlineForm::kNone: return 0.0;
   }

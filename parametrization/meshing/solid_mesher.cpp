@@ -196,7 +196,8 @@ JacobianReport CheckJacobians(const SolidMesh& m) {
     const bool hex = IsHex(e.type);
     for (const std::vector<QuadPoint>* rule : {hex ? &h2 : &w9, hex ? &h3 : &w18})
       for (const auto& q : *rule) {
-        const double d = DetJ(m, e, q.xi);
+        double d = DetJ(m, e, q.xi);
+        if (!std::isfinite(d)) d = -std::numeric_limits<double>::infinity();  // NaN/inf: invalid
         lo = std::min(lo, d);
         hi = std::max(hi, d);
       }

@@ -1,10 +1,12 @@
 #include "parametrization/meshing/vtu_writer.hpp"
 
+#include <cmath>
 #include <iomanip>
 #include <ostream>
 
 #include "parametrization/core/atomic_file.hpp"
 #include "parametrization/core/error.hpp"
+#include "parametrization/core/finite_output.hpp"
 
 namespace hf {
 
@@ -23,12 +25,19 @@ void WriteIntArray(std::ostream& os, const std::string& name, const std::vector<
   os << "\n        </DataArray>\n";
 }
 
-void WriteFields(std::ostream& os, const VtuFields& f, std::size_t count, const char* what) {
+void WriteFields(std::ostream& os, const VtuFields& f) {
+  for (const auto& [name, field] : f) WriteDataArray(os, name, field.components, field.values);
+}
+
+/// Sizes and finiteness of every field, and finite coordinates, before anything is written: a VTU
+/// file never holds NaN or Inf (NonFiniteOutput names the file, the field and the first bad point or
+/// cell).
+void CheckFields(const std::string& file, const VtuFields& f, std::size_t count, const char* what) {
   for (const auto& [name, field] : f) {
     HF_VERIFY(field.values.size() == count * field.components,
               "VTU " << what << " field '" << name << "' has " << field.values.size() << " values, expected "
                      << count * field.components);
-    WriteDataArray(os, name, field.components, field.values);
+    CheckFiniteValues(file, std::string(what) + " field '" + name + "'", field.values, field.components, what);
   }
 }
 
@@ -37,6 +46,10 @@ struct Grid {
   std::vector<std::vector<int>> cells;
   std::vector<int> types;
 };
+
+/// Checks the grid's coordinates and fields (CheckFields), then writes it atomically to `path`.
+void WriteGridFile(const std::filesystem::path& path, const Grid& g, const VtuFields& point_fields,
+                   const VtuFields& cell_fields);
 
 void WriteGrid(std::ostream& os, const Grid& g, const VtuFields& point_fields, const VtuFields& cell_fields) {
   os << std::setprecision(15);
@@ -63,10 +76,24 @@ void WriteGrid(std::ostream& os, const Grid& g, const VtuFields& point_fields, c
   for (long t : types) os << t << " ";
   os << "\n        </DataArray>\n      </Cells>\n";
   os << "      <PointData>\n";
-  WriteFields(os, point_fields, g.points->size(), "point");
+  WriteFields(os, point_fields);
   os << "      </PointData>\n      <CellData>\n";
-  WriteFields(os, cell_fields, g.cells.size(), "cell");
+  WriteFields(os, cell_fields);
   os << "      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+}
+
+void WriteGridFile(const std::filesystem::path& path, const Grid& g, const VtuFields& point_fields,
+                   const VtuFields& cell_fields) {
+  const std::string file = path.filename().string();
+  for (std::size_t i = 0; i < g.points->size(); ++i) {
+    const Vec3& p = (*g.points)[i];
+    for (int d = 0; d < 3; ++d)
+      if (!std::isfinite(p[d]))
+        throw NonFiniteOutput(file, "Points", "point " + std::to_string(i) + ", component " + std::to_string(d));
+  }
+  CheckFields(file, point_fields, g.points->size(), "point");
+  CheckFields(file, cell_fields, g.cells.size(), "cell");
+  WriteFileAtomically(path, [&](std::ostream& os) { WriteGrid(os, g, point_fields, cell_fields); });
 }
 
 }  // namespace
@@ -95,7 +122,7 @@ void WritePanelMeshVtu(const std::filesystem::path& path, const PanelMesh& mesh,
     area.values.push_back(p.area);
     normal.values.insert(normal.values.end(), {p.normal[0], p.normal[1], p.normal[2]});
   }
-  WriteFileAtomically(path, [&](std::ostream& os) { WriteGrid(os, g, point_fields, cells); });
+  WriteGridFile(path, g, point_fields, cells);
 }
 
 void WriteSolidMeshVtu(const std::filesystem::path& path, const SolidMesh& mesh, const VtuFields& point_fields,
@@ -130,7 +157,7 @@ void WriteSolidMeshVtu(const std::filesystem::path& path, const SolidMesh& mesh,
   VtuFields points = point_fields;
   auto& bem = points["bem_node"];
   for (int v = 0; v < static_cast<int>(mesh.nodes.size()); ++v) bem.values.push_back(v < mesh.bem_nodes ? v : -1);
-  WriteFileAtomically(path, [&](std::ostream& os) { WriteGrid(os, g, points, cells); });
+  WriteGridFile(path, g, points, cells);
 }
 
 }  // namespace hf

@@ -1,6 +1,8 @@
 /// \file vtu_writer.hpp
 /// \brief VTK XML unstructured-grid (.vtu) output of the panel and solid meshes, with cell tags and
-/// optional point/cell fields, written atomically (ASCII, opens in ParaView).
+/// optional point/cell fields, written atomically (ASCII, opens in ParaView). A coordinate or field value
+/// that is not finite is refused before anything is written: hf::NonFiniteOutput names the file, the
+/// field and the first bad point or cell (docs/conventions.md 7).
 #pragma once
 
 #include <filesystem>

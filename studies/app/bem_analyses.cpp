@@ -12,6 +12,7 @@
 
 #include "hf/config.hpp"
 #include "parametrization/core/atomic_file.hpp"
+#include "parametrization/core/finite_output.hpp"
 #include "parametrization/meshing/vtu_writer.hpp"
 #include "solver/bem/propeller_influence.hpp"
 #include "solver/bem/steady_solver.hpp"
@@ -171,7 +172,7 @@ Status OpenWaterAnalysis(AnalysisContext& ctx) {
          << (v ? Cell(10 * p.kq_inviscid) : "") << ',' << (v ? Cell(p.eta_inviscid) : "") << ','
          << p.flow.kutta_iterations << ',' << StatusName(p.status.code) << '\n';
     }
-    WriteFileAtomically(ctx.out_dir / "open_water.csv", os.str());
+    WriteCsvAtomically(ctx.out_dir / "open_water.csv", os.str());
   }
 
   // --- circulation.csv -----------------------------------------------------------------------------
@@ -194,7 +195,7 @@ Status OpenWaterAnalysis(AnalysisContext& ctx) {
            << Cell(nd2 * n_rps * diameter * diameter) << ',' << Cell(nd2) << ',' << Cell(g) << '\n';
       }
     }
-    WriteFileAtomically(ctx.out_dir / "circulation.csv", os.str());
+    WriteCsvAtomically(ctx.out_dir / "circulation.csv", os.str());
   }
 
   // --- cp_chordwise.csv ----------------------------------------------------------------------------
@@ -228,7 +229,7 @@ Status OpenWaterAnalysis(AnalysisContext& ctx) {
         }
       }
     }
-    WriteFileAtomically(ctx.out_dir / "cp_chordwise.csv", os.str());
+    WriteCsvAtomically(ctx.out_dir / "cp_chordwise.csv", os.str());
   }
 
   // --- panels.vtu at the design-like J ---------------------------------------------------------------
@@ -250,19 +251,17 @@ Status OpenWaterAnalysis(AnalysisContext& ctx) {
           dphi.values[k] = p.flow.delta_phi[panel.strip];
       }
     }
-    for (auto* f : {&cp, &phi, &dphi})
-      for (double& v : f->values)
-        if (!std::isfinite(v)) v = 0.0;
+    // A non-finite value is not replaced: the writer refuses it and the run ends as a numerical error.
     WritePanelMeshVtu(ctx.out_dir / "panels.vtu", *mesh, {}, {{"cp", cp}, {"phi", phi}, {"delta_phi", dphi}});
   }
 
   // --- plot and report --------------------------------------------------------------------------------
-  std::string args = "'" + (ctx.out_dir / "open_water.csv").string() + "' --out '" +
-                     (ctx.out_dir / "open_water.png").string() + "' --title 'Open water: " + c.name + "'";
-  if (!c.output.reference_csv.empty()) args += " --reference '" + c.output.reference_csv.string() + "'";
-  RunPlotScript("open_water.py", args, "open_water.png", ctx.out);
-  RunPlotScript("blade_loading.py", "'" + ctx.out_dir.string() + "' --title '" + c.name + "'",
-                "circulation.png and cp_chordwise.png", ctx.out);
+  std::vector<std::string> args = {(ctx.out_dir / "open_water.csv").string(), "--out", (ctx.out_dir / "open_water.png").string(),
+                                   "--title=Open water: " + c.name};
+  if (!c.output.reference_csv.empty()) args.insert(args.end(), {"--reference", c.output.reference_csv.string()});
+  RunPlotScript("open_water.py", args, ctx.out_dir, "open_water.png", ctx.out);
+  RunPlotScript("blade_loading.py", {ctx.out_dir.string(), "--title=" + c.name}, ctx.out_dir, "circulation.png and cp_chordwise.png",
+                ctx.out);
 
   ctx.out << "  open_water  : " << js.size() << " advance ratios, " << solver.lifting().size() << " unknowns, "
           << layout.strips() << " wake strips, " << (opt.kutta == KuttaCondition::kMorino ? "Morino" : "pressure")

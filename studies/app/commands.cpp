@@ -2,12 +2,17 @@
 
 #include "studies/app/bem_analyses.hpp"
 #include "studies/app/coupling_analyses.hpp"
+#include "studies/app/fem_analyses.hpp"
+#include "studies/app/finite_json.hpp"
+#include "studies/app/memory_estimate.hpp"
 #include "studies/app/optimize_analysis.hpp"
 #include "studies/app/unsteady_analysis.hpp"
-#include "studies/app/fem_analyses.hpp"
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <new>
+#include <stdexcept>
 #include <cmath>
 #include <ctime>
 #include <fstream>
@@ -17,6 +22,10 @@
 #include "hf/config.hpp"
 #include "parametrization/core/atomic_file.hpp"
 #include "parametrization/core/error.hpp"
+#include "parametrization/core/exception_status.hpp"
+#include "parametrization/core/finite_output.hpp"
+#include "parametrization/core/output_folder.hpp"
+#include "parametrization/core/run_lock.hpp"
 #include "parametrization/meshing/vtu_writer.hpp"
 #include "studies/config/enum_names.hpp"
 #include "studies/config/load.hpp"
@@ -104,7 +113,7 @@ void AddMeshSummary(const RunConfig& config, const CaseMeshes& m, Json& s) {
   Json vol = {{"panel", nullptr}, {"solid", m.solid_volume}, {"relative_difference", nullptr}};
   if (m.panel_volume) {
     vol["panel"] = *m.panel_volume;
-    vol["relative_difference"] = (*m.panel_volume - m.solid_volume) / m.solid_volume;
+    if (m.solid_volume > 0) vol["relative_difference"] = (*m.panel_volume - m.solid_volume) / m.solid_volume;
   }
   s["blade_volume_m3"] = vol;
   if (m.closure) s["panel_closure"] = *m.closure;
@@ -137,8 +146,9 @@ void PrintMeshSummary(const RunConfig& config, const CaseMeshes& m, std::ostream
       << " nodes, " << 3 * m.solid.nodes.size() << " dofs\n";
   out << "  blade volume: solid " << Sci(m.solid_volume) << " m^3";
   if (m.panel_volume) {
-    out << ", panels " << Sci(*m.panel_volume) << " m^3 (difference "
-        << Sci(100.0 * (*m.panel_volume - m.solid_volume) / m.solid_volume, 3) << " %)";
+    out << ", panels " << Sci(*m.panel_volume) << " m^3";
+    if (m.solid_volume > 0)
+      out << " (difference " << Sci(100.0 * (*m.panel_volume - m.solid_volume) / m.solid_volume, 3) << " %)";
   } else {
     out << ", panels: open surface (hub or no root cap)";
   }
@@ -150,14 +160,39 @@ void PrintMeshSummary(const RunConfig& config, const CaseMeshes& m, std::ostream
   out << "\n";
 }
 
+/// What is wrong with a solid mesh with inverted elements: how many, and where the worst one is
+/// (spanwise strip and its r/R or distance from the root, chordwise index, layer). "" when none is.
+std::string InvertedElements(const RunConfig& config, const CaseMeshes& m) {
+  const JacobianReport& j = m.jacobian;
+  if (j.non_positive <= 0) return "";
+  std::ostringstream os;
+  os << j.non_positive << " of " << m.solid.elements.size()
+     << " solid element(s) have det J <= 0 at an integration point (inverted: the blade surfaces cross); the worst is element "
+     << j.min_det_element;
+  if (j.min_det_element >= 0 && j.min_det_element < static_cast<int>(m.solid.elements.size())) {
+    const SolidElement& e = m.solid.elements[static_cast<std::size_t>(j.min_det_element)];
+    const std::vector<double>& eta = m.panels.eta;
+    os << " (spanwise strip " << e.strip << " of " << (eta.empty() ? 0 : eta.size() - 1);
+    if (e.strip >= 0 && static_cast<std::size_t>(e.strip) + 1 < eta.size()) {
+      const double a = eta[static_cast<std::size_t>(e.strip)], b = eta[static_cast<std::size_t>(e.strip) + 1];
+      if (config.geometry_kind == GeometryKind::kPropeller) {
+        const auto& surface = static_cast<const PropellerSurface&>(*m.surface);
+        os << ", r/R " << Sci(surface.RadiusRatio(a), 3) << " to " << Sci(surface.RadiusRatio(b), 3);
+      } else {
+        const auto& surface = static_cast<const FoilSurface&>(*m.surface);
+        os << ", " << Sci(surface.SpanCoordinate(a), 3) << " to " << Sci(surface.SpanCoordinate(b), 3) << " m from the root";
+      }
+    }
+    os << ", chordwise index " << e.chord_index << ", layer " << e.layer << ")";
+  }
+  os << ", min det J " << Sci(j.min_det) << " m^3; check the distributions near that radius (pitch, thickness, chord, skew, rake)";
+  return os.str();
+}
+
 Status MeshAnalysis(AnalysisContext& ctx) {
   // Everything is built before the output folder exists; the mesh analysis only judges it.
-  if (ctx.meshes.jacobian.non_positive > 0) {
-    return Status::Make(StatusCode::kNumericalError,
-                        std::to_string(ctx.meshes.jacobian.non_positive) +
-                            " solid element(s) have det J <= 0 at an integration point (first bad: element " +
-                            std::to_string(ctx.meshes.jacobian.min_det_element) + ")");
-  }
+  const std::string bad = InvertedElements(ctx.config, ctx.meshes);
+  if (!bad.empty()) return Status::Make(StatusCode::kNumericalError, bad);
   return Status::Ok();
 }
 
@@ -168,27 +203,79 @@ std::string Now() {
   return buf;
 }
 
-/// Loads the case, checks that the analysis exists and builds the meshes; reports errors.
-struct Prepared {
-  RunConfig config;
-  CaseMeshes meshes;
-};
-std::optional<Prepared> Prepare(const std::filesystem::path& case_file, bool need_implementation,
-                                std::ostream& err) {
-  Prepared p;
-  p.config = LoadRunConfig(case_file);
+/// Loads the case and checks that its analysis exists (and, for run, is implemented); reports errors.
+/// Throws ConfigError.
+std::optional<RunConfig> LoadCase(const std::filesystem::path& case_file, bool need_implementation, std::ostream& err) {
+  RunConfig config = LoadRunConfig(case_file);
   const auto& table = Analyses();
-  auto it = table.find(p.config.analysis);
+  auto it = table.find(config.analysis);
   if (it == table.end() || (need_implementation && !it->second)) {
     err << "hydroflex: error: "
-        << LocateInputError(p.config, InputError("case.analysis", "analysis '" + p.config.analysis +
-                                                                      "' is not implemented yet"))
-               .what()
+        << LocateInputError(config, InputError("case.analysis", "analysis '" + config.analysis + "' is not implemented yet")).what()
         << "\n";
     return std::nullopt;
   }
-  p.meshes = BuildCaseMeshes(p.config);
-  return p;
+  return config;
+}
+
+/// The checks of --resume against the folder (analysis optimize, a previous run of the same case);
+/// "" when it may resume, else the message.
+std::string ResumeProblem(const RunConfig& config, const std::filesystem::path& dir) {
+  if (config.analysis != "optimize") return "--resume continues an optimisation; case.analysis is '" + config.analysis + "'";
+  const std::filesystem::path previous = dir / "config.resolved.yaml";
+  std::ifstream in(previous);
+  if (!in) return "--resume: " + previous.string() + " does not exist: no run to resume in " + dir.string();
+  // Compared without the comment header, which names the case file as it was typed.
+  auto body = [](const std::string& yaml) {
+    std::istringstream is(yaml);
+    std::string line, text_out;
+    while (std::getline(is, line))
+      if (line.rfind('#', 0) != 0) text_out += line + "\n";
+    return text_out;
+  };
+  std::stringstream text;
+  text << in.rdbuf();
+  if (body(text.str()) != body(ResolvedYaml(config)))
+    return "--resume: the case differs from the run recorded in " + dir.string() +
+           " (compare its config.resolved.yaml); start a new run without --resume";
+  return "";
+}
+
+/// Test-only fault injection, so the tests can prove the failure paths of a run end to end where no
+/// valid case provokes them: HF_FAULT_INJECT=exception throws std::runtime_error, bad_alloc throws
+/// std::bad_alloc, nan_summary puts a NaN into summary.json, nan_csv writes a CSV table with a NaN.
+/// Unset (always, outside the tests) it does nothing.
+void InjectFault(AnalysisContext& ctx) {
+  const char* env = std::getenv("HF_FAULT_INJECT");
+  if (!env) return;
+  const std::string fault = env;
+  if (fault == "exception") throw std::runtime_error("injected failure (HF_FAULT_INJECT=exception)");
+  if (fault == "bad_alloc") throw std::bad_alloc();
+  if (fault == "nan_summary") ctx.summary["injected"] = {{"value", std::nan("")}};
+  if (fault == "nan_csv") WriteCsvAtomically(ctx.out_dir / "injected.csv", "# injected\na,b\n1,2\n3,nan\n");
+}
+
+/// The analysis and the files every run writes before it, with every exception turned into the
+/// status the run ends with (ExceptionStatus; an input error located in the case file).
+Status RunAnalysisGuarded(const RunConfig& config, const CaseMeshes& meshes, AnalysisContext& ctx) {
+  try {
+    WriteCsvAtomically(ctx.out_dir / "sections.csv", SectionsCsv(config, meshes));
+    if (config.output.vtu) {
+      WritePanelMeshVtu(ctx.out_dir / "panels.vtu", meshes.panels);
+      WriteSolidMeshVtu(ctx.out_dir / "solid.vtu", meshes.solid);
+    }
+    PrintMeshSummary(config, meshes, ctx.out);
+    InjectFault(ctx);
+    return Analyses().at(config.analysis)(ctx);
+  } catch (const InputError& e) {
+    return Status::Make(StatusCode::kInvalidInput, LocateInputError(config, e).what());
+  } catch (...) {
+    Status st = ExceptionStatus(std::current_exception());
+    if (st.message.find("std::bad_alloc") != std::string::npos)
+      st.message += "; the estimate before the run was " + FormatBytes(EstimateMemory(config, meshes).bytes) + " (" +
+                    AvailableMemory().source + ": " + FormatBytes(AvailableMemory().bytes) + ")";
+    return st;
+  }
 }
 
 }  // namespace
@@ -253,48 +340,40 @@ const std::map<std::string, AnalysisFunction>& Analyses() {
 int RunCommand(const std::filesystem::path& case_file, const std::optional<std::filesystem::path>& out_dir,
                std::ostream& out, std::ostream& err, bool resume) {
   const auto start = std::chrono::steady_clock::now();
+  const auto input_error = [&](const std::string& message) {
+    err << "hydroflex: error: " << message << "\n";
+    return kExitInputError;
+  };
   try {
-    std::optional<Prepared> prep;
+    // Everything that can refuse the run comes first, and writes nothing: the case, the output
+    // folder, --resume, the meshes, the memory estimate, the lock.
+    std::optional<RunConfig> loaded;
     try {
-      prep = Prepare(case_file, true, err);
+      loaded = LoadCase(case_file, true, err);
     } catch (const ConfigError& e) {
-      err << "hydroflex: error: " << e.what() << "\n";
-      return kExitInputError;
+      return input_error(e.what());
     }
-    if (!prep) return kExitInputError;
-    const RunConfig& config = prep->config;
-    const CaseMeshes& meshes = prep->meshes;
+    if (!loaded) return kExitInputError;
+    const RunConfig& config = *loaded;
     const std::filesystem::path dir = out_dir ? *out_dir : std::filesystem::path("results") / config.name;
-
-    if (resume) {
-      if (config.analysis != "optimize") {
-        err << "hydroflex: error: --resume continues an optimisation; case.analysis is '" << config.analysis << "'\n";
-        return kExitInputError;
-      }
-      const std::filesystem::path previous = dir / "config.resolved.yaml";
-      std::ifstream in(previous);
-      if (!in) {
-        err << "hydroflex: error: --resume: " << previous.string() << " does not exist: no run to resume in " << dir.string() << "\n";
-        return kExitInputError;
-      }
-      // Compared without the comment header, which names the case file as it was typed.
-      auto body = [](const std::string& yaml) {
-        std::istringstream is(yaml);
-        std::string line, text_out;
-        while (std::getline(is, line))
-          if (line.rfind('#', 0) != 0) text_out += line + "\n";
-        return text_out;
-      };
-      std::stringstream text;
-      text << in.rdbuf();
-      if (body(text.str()) != body(ResolvedYaml(config))) {
-        err << "hydroflex: error: --resume: the case differs from the run recorded in " << dir.string()
-            << " (compare its config.resolved.yaml); start a new run without --resume\n";
-        return kExitInputError;
-      }
+    if (const std::string why = OutputFolderProblem(dir); !why.empty()) return input_error("--out: " + why);
+    if (resume)
+      if (const std::string why = ResumeProblem(config, dir); !why.empty()) return input_error(why);
+    CaseMeshes meshes;
+    try {
+      meshes = BuildCaseMeshes(config);
+    } catch (const ConfigError& e) {
+      return input_error(e.what());
     }
-    // From here on the case is valid: create the folder and write.
+    if (const std::string why = MemoryProblem(config, meshes); !why.empty()) return input_error(why);
+
+    // From here on the case is valid: create the folder, lock it and write.
     std::filesystem::create_directories(dir);
+    std::string holder;
+    const std::optional<RunLock> lock = RunLock::Acquire(dir, &holder);
+    if (!lock)
+      return input_error("the output folder " + dir.string() + " is in use by another hydroflex run (" + holder + ", lock file " +
+                         (dir / RunLock::kFileName).string() + "); wait for it to end or choose another --out");
     WriteFileAtomically(dir / "config.resolved.yaml", ResolvedYaml(config));
     Json summary;
     summary["status"] = "ok";
@@ -306,14 +385,15 @@ int RunCommand(const std::filesystem::path& case_file, const std::optional<std::
     summary["source"] = std::filesystem::absolute(config.source).lexically_normal().string();
     summary["date_utc"] = Now();
     AddMeshSummary(config, meshes, summary);
-    WriteFileAtomically(dir / "sections.csv", SectionsCsv(config, meshes));
-    if (config.output.vtu) {
-      WritePanelMeshVtu(dir / "panels.vtu", meshes.panels);
-      WriteSolidMeshVtu(dir / "solid.vtu", meshes.solid);
-    }
-    PrintMeshSummary(config, meshes, out);
     AnalysisContext ctx{config, meshes, dir, summary, out, resume};
-    const Status status = Analyses().at(config.analysis)(ctx);
+    Status status = RunAnalysisGuarded(config, meshes, ctx);
+    // summary.json never holds NaN: the first one ends the run as a numerical error, all are written as null.
+    if (const std::string key = FirstNonFinite(summary); !key.empty()) {
+      const std::string what = "non-finite value in summary.json: key '" + key + "' (written as null; a run never writes NaN or Inf)";
+      if (status.ok()) status = Status::Make(StatusCode::kNumericalError, what);
+      else status.message += "; " + what;
+      NullNonFinite(summary);
+    }
     summary["status"] = std::string(StatusName(status.code));
     summary["message"] = status.message;
     summary["wall_time_s"] =
@@ -322,7 +402,7 @@ int RunCommand(const std::filesystem::path& case_file, const std::optional<std::
 
     std::vector<std::string> files;
     for (const auto& entry : std::filesystem::directory_iterator(dir))
-      if (entry.is_regular_file()) files.push_back(entry.path().filename().string());
+      if (entry.is_regular_file() && entry.path().filename() != RunLock::kFileName) files.push_back(entry.path().filename().string());
     std::sort(files.begin(), files.end());
     out << "  output      : " << (dir / "").string() << " (";
     for (std::size_t i = 0; i < files.size(); ++i) out << (i ? ", " : "") << files[i];
@@ -341,20 +421,33 @@ int RunCommand(const std::filesystem::path& case_file, const std::optional<std::
 
 int CheckCommand(const std::filesystem::path& case_file, std::ostream& out, std::ostream& err) {
   try {
-    std::optional<Prepared> prep;
+    std::optional<RunConfig> config;
+    CaseMeshes meshes;
     try {
-      prep = Prepare(case_file, false, err);
+      config = LoadCase(case_file, false, err);
+      if (!config) return kExitInputError;
+      meshes = BuildCaseMeshes(*config);
     } catch (const ConfigError& e) {
       err << "hydroflex: error: " << e.what() << "\n";
       return kExitInputError;
     }
-    if (!prep) return kExitInputError;
-    PrintMeshSummary(prep->config, prep->meshes, out);
-    if (!Analyses().at(prep->config.analysis)) {
-      out << "  note: analysis '" << prep->config.analysis << "' is valid but `hydroflex run` does not implement it yet\n";
+    PrintMeshSummary(*config, meshes, out);
+    if (!Analyses().at(config->analysis)) {
+      out << "  note: analysis '" << config->analysis << "' is valid but `hydroflex run` does not implement it yet\n";
     }
-    out << "check passed: " << prep->config.source.string() << " is valid (nothing written)\n";
-    return prep->meshes.jacobian.non_positive > 0 ? kExitNumericalFailure : kExitOk;
+    if (const std::string why = MemoryProblem(*config, meshes); !why.empty()) {
+      err << "hydroflex: error: " << why << "\n";
+      return kExitInputError;
+    }
+    // Inverted solid elements: the mesh is unusable, as `run` reports it (status numerical_error, exit 3).
+    if (const std::string bad = InvertedElements(*config, meshes); !bad.empty()) {
+      err << "hydroflex: check failed: " << config->source.string() << ": " << bad << "\n";
+      return kExitNumericalFailure;
+    }
+    const MemoryEstimate mem = EstimateMemory(*config, meshes);
+    if (mem.bytes > 0) out << "  memory      : about " << FormatBytes(mem.bytes) << " (" << mem.detail << ")\n";
+    out << "check passed: " << config->source.string() << " is valid (nothing written)\n";
+    return kExitOk;
   } catch (const std::exception& e) {
     err << "hydroflex: internal error: " << e.what() << "\n";
     return kExitOther;

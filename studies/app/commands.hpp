@@ -4,10 +4,16 @@
 ///
 /// Exit codes (docs/conventions.md 8): 0 success, 2 invalid input (message on stderr, nothing
 /// written), 3 numerical failure (summary.json written with the failure's status name), 1 anything
-/// else.
+/// else (an I/O failure outside the analysis).
 ///
-/// `run` validates the case completely and builds both meshes *before* it creates the output
-/// folder, so an invalid case leaves no trace. Analyses plug into a dispatch table (Analyses());
+/// `run` refuses, before it creates or writes anything, in this order: an invalid case, an unusable
+/// output folder (a file, under a file, not writable, /dev/null, too long a path:
+/// OutputFolderProblem), a --resume that does not match the folder, a mesh error, an analysis whose
+/// memory estimate exceeds the limit (memory_estimate.hpp), and a folder locked by another run
+/// (run_lock.hpp; the lock is held until the run ends). So an invalid case leaves no trace. Once the
+/// analysis started, every failure ends with summary.json written: an exception (std::bad_alloc, an
+/// eigen-solver's exception, an hf::Error) becomes status failure, a non-finite value a writer
+/// refused (hf::NonFiniteOutput) or a NaN in the summary becomes numerical_error; both exit 3. Analyses plug into a dispatch table (Analyses());
 /// each one receives the validated case and its meshes, adds its results to summary.json and may
 /// write further files into the output folder.
 #pragma once
@@ -74,7 +80,10 @@ const std::map<std::string, AnalysisFunction>& Analyses();
 /// Exit codes as above; a run stopped by Ctrl-C (status interrupted) exits with 130.
 int RunCommand(const std::filesystem::path& case_file, const std::optional<std::filesystem::path>& out_dir,
                std::ostream& out, std::ostream& err, bool resume = false);
-/// hydroflex check CASE: validates and meshes, writes nothing.
+/// hydroflex check CASE: validates and meshes, writes nothing. Exit 0 when the case can run; 2 for an
+/// input error or a memory estimate over the limit; 3, with the count and place of the worst element
+/// on stderr and no "check passed", when solid elements are inverted (det J <= 0), as `run` ends
+/// (numerical_error).
 int CheckCommand(const std::filesystem::path& case_file, std::ostream& out, std::ostream& err);
 /// hydroflex schema [--markdown].
 int SchemaCommand(bool markdown, std::ostream& out);

@@ -7,6 +7,7 @@
 
 #include "hf/config.hpp"
 #include "parametrization/core/atomic_file.hpp"
+#include "parametrization/core/finite_output.hpp"
 #include "parametrization/meshing/vtu_writer.hpp"
 #include "solver/coupling/propeller_hydroelastic.hpp"
 #include "solver/coupling/propeller_time_domain.hpp"
@@ -124,9 +125,9 @@ Status TimeDomainPart(AnalysisContext& ctx, const IsotropicMaterial& material) {
   td["seconds"] = {{"bem", r.seconds_bem}, {"structure", r.seconds_structure}, {"harmonic_start", r.response.seconds_start},
                    {"stress_recovery", r.response.seconds_stress}, {"start_harmonics", r.response.start_harmonics}};
   ctx.summary["time_domain"] = td;
-  WriteFileAtomically(ctx.out_dir / "time_domain.csv", csv.str());
-  WriteFileAtomically(ctx.out_dir / "time_domain_harmonics.csv", hcsv.str());
-  RunPlotScript("time_domain.py", "'" + ctx.out_dir.string() + "' --blades " + std::to_string(r.bem.blades) + " --title '" + c.name + "'",
+  WriteCsvAtomically(ctx.out_dir / "time_domain.csv", csv.str());
+  WriteCsvAtomically(ctx.out_dir / "time_domain_harmonics.csv", hcsv.str());
+  RunPlotScript("time_domain.py", {ctx.out_dir.string(), "--blades", std::to_string(r.bem.blades), "--title=" + c.name}, ctx.out_dir,
                 "time_domain.png", ctx.out);
   ctx.out << "  time domain : " << r.bem.revolutions << " BEM and " << r.response.revolutions << " structural revolutions ("
           << StatusName(r.status.code) << "), wet f1 " << Fmt(r.wet.frequencies_hz[0], 5) << " Hz = "
@@ -178,7 +179,7 @@ Status HydroelasticAnalysis(AnalysisContext& ctx) {
   }
   s["iterations"] = its;
   s["iteration_status"] = std::string(StatusName(r.status.code));
-  WriteFileAtomically(ctx.out_dir / "iterations.csv", icsv.str());
+  WriteCsvAtomically(ctx.out_dir / "iterations.csv", icsv.str());
 
   // Stresses and displacements of the final state.
   const StressSummary ss = SummariseStresses(c, ctx.meshes, *model.as, r.u_full);

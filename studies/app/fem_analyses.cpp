@@ -10,6 +10,7 @@
 
 #include "hf/config.hpp"
 #include "parametrization/core/atomic_file.hpp"
+#include "parametrization/core/finite_output.hpp"
 #include "parametrization/core/error.hpp"
 #include "parametrization/meshing/vtu_writer.hpp"
 #include "solver/fem/assembler.hpp"
@@ -164,18 +165,18 @@ Status CampbellAnalysis(AnalysisContext& ctx) {
     }
     csv << "\n";
   }
-  WriteFileAtomically(ctx.out_dir / "campbell.csv", csv.str());
+  WriteCsvAtomically(ctx.out_dir / "campbell.csv", csv.str());
   const int z = ctx.meshes.surface->blades();
   ctx.summary["dofs"] = static_cast<int>(K.rows());
   ctx.summary["modes"] = modes;
   ctx.summary["campbell"] = {{"rpm_max", c.campbell.rpm_max}, {"points", c.campbell.points}, {"blades", z},
                              {"orders", c.campbell.orders}, {"margin", c.campbell.margin},
                              {"tracking", "MAC against the previous speed"}};
-  RunPlotScript("campbell.py", "'" + (ctx.out_dir / "campbell.csv").string() + "' --blades " + std::to_string(z) + " --out '" +
-                (ctx.out_dir / "campbell.png").string() + "' --orders " + std::to_string(c.campbell.orders) +
-                " --margin " + Fmt(c.campbell.margin) + " --title 'Campbell diagram: " + c.name +
-                    (nw ? " (dry solid, wet dotted)'" : " (dry)'"),
-                "campbell.png", ctx.out);
+  RunPlotScript("campbell.py",
+                {(ctx.out_dir / "campbell.csv").string(), "--blades", std::to_string(z), "--out", (ctx.out_dir / "campbell.png").string(),
+                 "--orders", std::to_string(c.campbell.orders), "--margin", Fmt(c.campbell.margin),
+                 "--title=Campbell diagram: " + c.name + (nw ? " (dry solid, wet dotted)" : " (dry)")},
+                ctx.out_dir, "campbell.png", ctx.out);
   ctx.out << "  campbell    : " << nm << (nw ? " dry and wet" : "") << " modes at " << rpm.size() << " speeds up to " << c.campbell.rpm_max
           << " rpm (campbell.csv, campbell.png)\n";
   for (int j = 0; j < nm; ++j)

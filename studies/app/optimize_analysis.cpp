@@ -15,9 +15,12 @@
 #include "optimizer/optimize.hpp"
 #include "optimizer/propeller_problem.hpp"
 #include "optimizer/replay_problem.hpp"
+#include "parametrization/core/append_file.hpp"
 #include "parametrization/core/atomic_file.hpp"
+#include "parametrization/core/finite_output.hpp"
 #include "parametrization/meshing/vtu_writer.hpp"
 #include "studies/app/solver_options.hpp"
+#include "studies/app/finite_json.hpp"
 #include "studies/app/plots.hpp"
 #include "studies/app/structural_model.hpp"
 #include "studies/config/load.hpp"
@@ -127,7 +130,13 @@ PropellerProblemSetup MakeProblemSetup(const RunConfig& c) {
 
 // --- history ------------------------------------------------------------------------------------------
 
-Json VectorJson(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+/// A vector as a JSON array; a value that was not computed (NaN: a failed evaluation, an untracked
+/// mode) is null, so summary.json and evaluations.jsonl never hold a non-finite number.
+Json VectorJson(const Eigen::VectorXd& v) {
+  Json j = Json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) j.push_back(FiniteOrNull(v[i]));
+  return j;
+}
 Eigen::VectorXd JsonVector(const Json& j) {
   Eigen::VectorXd v(static_cast<Eigen::Index>(j.size()));
   for (std::size_t i = 0; i < j.size(); ++i) v[static_cast<Eigen::Index>(i)] = j[i].is_number() ? j[i].get<double>() : NAN;
@@ -166,7 +175,7 @@ struct HistoryFiles {
     os << ",f,max_violation,grad_norm,KT,mass_kg,ks,max_stress_pa";
     for (int m : tracked_modes) os << ",f" << m << "_hz";
     os << "\n";
-    std::ofstream(csv) << os.str();
+    AppendDurably(csv, os.str());
   }
 
   void Append(const RecordedEvaluation& r, const PropellerEvaluationRecord& p, const ProblemDefinition& def) const {
@@ -179,7 +188,7 @@ struct HistoryFiles {
     j["seconds"] = r.seconds;
     j["x"] = VectorJson(r.x);
     const bool ok = r.status.ok();
-    j["f"] = ok ? r.values.f : NAN;
+    j["f"] = ok ? FiniteOrNull(r.values.f) : Json(nullptr);
     j["g"] = VectorJson(r.values.g);
     j["h"] = VectorJson(r.values.h);
     if (r.with_gradients && ok) {
@@ -196,7 +205,7 @@ struct HistoryFiles {
                   {"timings", {{"geometry", p.point.timings.geometry}, {"bem", p.point.timings.bem},
                                {"added_mass", p.point.timings.added_mass}, {"structure", p.point.timings.structure},
                                {"modes", p.point.timings.modes}, {"unsteady", p.point.timings.unsteady}}}};
-    std::ofstream(jsonl, std::ios::app) << j.dump() << "\n";
+    AppendDurably(jsonl, j.dump() + "\n");  // one write and an fsync per record: a crash tears at most this line
     const Violation v = ok ? ConstraintViolation(r.values, def) : Violation{NAN, ""};
     std::ostringstream os;
     os << r.run << ',' << r.index << ',' << (r.with_gradients ? 1 : 0) << ',' << StatusName(r.status.code) << ',' << Cell(r.seconds);
@@ -206,7 +215,41 @@ struct HistoryFiles {
        << Cell(ok ? p.point.mass : NAN) << ',' << Cell(ok ? p.point.ks : NAN) << ',' << Cell(ok ? p.point.max_stress : NAN);
     for (Eigen::Index i = 0; i < ft.size(); ++i) os << ',' << Cell(ok ? ft[i] : NAN);
     os << "\n";
-    std::ofstream(csv, std::ios::app) << os.str();
+    AppendDurably(csv, os.str());
+  }
+
+  /// Before a resumed run appends: drops an incomplete last line of evaluations.jsonl (not a
+  /// parseable JSON object, or no newline) and of history.csv (not a comment and not as many cells
+  /// as its header, or no newline), and says so on `out`.
+  void DropTornLines(std::ostream& out) const {
+    const auto report = [&](const std::filesystem::path& p, const std::string& torn) {
+      if (torn.empty()) return;
+      std::string shown = torn.substr(0, 60);
+      for (char& ch : shown)
+        if (ch == '\n' || ch == '\r') ch = ' ';
+      out << "  resume      : dropped the incomplete last line of " << p.string() << " (" << torn.size() << " bytes: \""
+          << shown << (torn.size() > 60 ? "..." : "") << "\"); it is computed again\n";
+    };
+    report(jsonl, DropTornLastLine(jsonl, [](const std::string& line) {
+             try {
+               return Json::parse(line).is_object();
+             } catch (const std::exception&) {
+               return false;
+             }
+           }));
+    std::size_t header_cells = 0;
+    {
+      std::ifstream in(csv);
+      for (std::string line; std::getline(in, line);)
+        if (line.empty() || line[0] != '#') {
+          header_cells = static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
+          break;
+        }
+    }
+    report(csv, DropTornLastLine(csv, [&](const std::string& line) {
+             if (!line.empty() && line[0] == '#') return true;
+             return static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1 == header_cells;
+           }));
   }
 };
 
@@ -343,7 +386,8 @@ void WriteDesignVtu(const std::filesystem::path& path, const DesignPoint& p, con
 /// The optimised blade as a runnable case (analysis: hydroelastic).
 std::string BestDesignYaml(const RunConfig& c, const DesignPoint& p, const Json& note) {
   YAML::Node y = YAML::Clone(c.resolved);
-  y["case"]["name"] = c.name + "_optimised";
+  // "<name>_optimised" must itself be a valid case name (at most 100 bytes): the base is cut at 90.
+  y["case"]["name"] = c.name.substr(0, 90) + "_optimised";
   y["case"]["analysis"] = "hydroelastic";
   YAML::Node d = y["geometry"]["propeller"]["distributions"];
   auto list = [](const std::vector<double>& v) {
@@ -384,7 +428,7 @@ std::string CampbellCsv(const RunConfig& c, const FrequencyWindowSetup& w, const
     os << FormatNumber(rpm[i]);
     for (const auto* set : {&start, &final_points})
       for (int m = 0; m < modes; ++m)
-        os << ',' << ((*set)[i].status.ok() && m < (*set)[i].frequencies_hz.size() ? FormatNumber((*set)[i].frequencies_hz[m]) : std::string("nan"));
+        os << ',' << ((*set)[i].status.ok() && m < (*set)[i].frequencies_hz.size() ? FormatNumber((*set)[i].frequencies_hz[m]) : std::string());
     os << "\n";
   }
   return os.str();
@@ -406,7 +450,7 @@ Json PointJson(const PropellerProblem& pb, const DesignPoint& p, const Eigen::Ve
   j["youngs_modulus_pa"] = p.youngs_modulus;
   j["wet_frequencies_hz"] = VectorJson(p.frequencies_hz);
   j["tracked_frequencies_hz"] = VectorJson(ft);
-  j["tracked_mac"] = mac;
+  j["tracked_mac"] = VectorJson(Eigen::Map<const Eigen::VectorXd>(mac.data(), static_cast<Eigen::Index>(mac.size())));
   return j;
 }
 
@@ -481,6 +525,7 @@ Status OptimizeAnalysis(AnalysisContext& ctx) {
   if (ctx.resume) {
     if (!std::filesystem::exists(hist.jsonl))
       return Status::Make(StatusCode::kInvalidInput, "--resume: " + hist.jsonl.string() + " does not exist: nothing to resume");
+    hist.DropTornLines(ctx.out);
     recorded = ReadRecords(hist.jsonl, def, &recorded_count);
     ctx.out << "  resume      : " << recorded_count << " recorded evaluations in " << hist.jsonl.string() << "\n";
   } else {
@@ -539,12 +584,12 @@ Status OptimizeAnalysis(AnalysisContext& ctx) {
     rj["driver"] = name;
     rj["status"] = std::string(StatusName(r.status.code));
     rj["message"] = r.status.message;
-    rj["f"] = r.f;
+    rj["f"] = FiniteOrNull(r.f);
     rj["x"] = VectorJson(r.x);
     rj["feasible"] = r.feasible;
-    rj["best_feasible_f"] = r.has_best_feasible ? r.best_feasible_f : NAN;
+    rj["best_feasible_f"] = r.has_best_feasible ? FiniteOrNull(r.best_feasible_f) : Json(nullptr);
     rj["best_feasible_x"] = r.has_best_feasible ? VectorJson(r.best_feasible_x) : Json::array();
-    rj["max_violation"] = r.max_violation;
+    rj["max_violation"] = FiniteOrNull(r.max_violation);
     rj["worst_constraint"] = r.worst_constraint;
     rj["evaluations"] = r.evaluations;
     rj["gradient_evaluations"] = r.gradient_evaluations;
@@ -688,11 +733,11 @@ Status OptimizeAnalysis(AnalysisContext& ctx) {
   const std::vector<DesignPoint> cp_start(cp.begin(), cp.begin() + static_cast<long>(rpm.size()));
   const std::vector<DesignPoint> cp_final(cp.begin() + static_cast<long>(rpm.size()), cp.end());
   const int campbell_modes = static_cast<int>(std::min(start.frequencies_hz.size(), fin.frequencies_hz.size()));
-  WriteFileAtomically(ctx.out_dir / "campbell.csv", CampbellCsv(c, setup.windows, rpm, cp_start, cp_final, campbell_modes));
+  WriteCsvAtomically(ctx.out_dir / "campbell.csv", CampbellCsv(c, setup.windows, rpm, cp_start, cp_final, campbell_modes));
 
-  WriteFileAtomically(ctx.out_dir / "distributions.csv", DistributionsCsv(c, start.params, fin.params));
-  WriteFileAtomically(ctx.out_dir / "stress_start.csv", StressCsv(c, start, "start"));
-  WriteFileAtomically(ctx.out_dir / "stress_final.csv", StressCsv(c, fin, "optimised"));
+  WriteCsvAtomically(ctx.out_dir / "distributions.csv", DistributionsCsv(c, start.params, fin.params));
+  WriteCsvAtomically(ctx.out_dir / "stress_start.csv", StressCsv(c, start, "start"));
+  WriteCsvAtomically(ctx.out_dir / "stress_final.csv", StressCsv(c, fin, "optimised"));
   if (c.output.vtu) {
     WriteDesignVtu(ctx.out_dir / "solid_start.vtu", start, c.optimize.stress);
     WriteDesignVtu(ctx.out_dir / "solid_final.vtu", fin, c.optimize.stress);
@@ -700,7 +745,7 @@ Status OptimizeAnalysis(AnalysisContext& ctx) {
   const Json note = {{"objective", c.optimize.objective}, {"objective_ratio", problem->Functional(fin, setup.objective) / problem->objective_reference()},
                      {"x", VectorJson(x_final)}};
   WriteFileAtomically(ctx.out_dir / "best_design.yaml", BestDesignYaml(c, fin, note));
-  const bool plotted = RunPlotScript("optimization.py", "'" + ctx.out_dir.string() + "' --title '" + c.name + "'",
+  const bool plotted = RunPlotScript("optimization.py", {ctx.out_dir.string(), "--title=" + c.name}, ctx.out_dir,
                                      "the optimisation plots", ctx.out);
   o["seconds"] = Seconds(t_start);
   s["optimize"] = o;

@@ -6,6 +6,7 @@
 
 #include "hf/config.hpp"
 #include "parametrization/core/atomic_file.hpp"
+#include "parametrization/core/finite_output.hpp"
 #include "parametrization/core/error.hpp"
 #include "solver/coupling/propeller_hydroelastic.hpp"
 #include "solver/fem/stress.hpp"
@@ -247,7 +248,7 @@ void ReportModes(AnalysisContext& ctx, const Assembler& as, double rpm, const Mo
                    {"added_mass", "consistent"}, {"basis", consistent->basis}});
     ctx.summary["wet_modes_consistent"] = w;
   }
-  WriteFileAtomically(ctx.out_dir / "modes.csv", csv.str());
+  WriteCsvAtomically(ctx.out_dir / "modes.csv", csv.str());
 }
 
 }  // namespace hf

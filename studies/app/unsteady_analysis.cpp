@@ -6,6 +6,7 @@
 
 #include "hf/config.hpp"
 #include "parametrization/core/atomic_file.hpp"
+#include "parametrization/core/finite_output.hpp"
 #include "parametrization/meshing/vtu_writer.hpp"
 #include "solver/bem/unsteady_solver.hpp"
 #include "studies/app/solver_options.hpp"
@@ -70,7 +71,7 @@ Status UnsteadyAnalysis(AnalysisContext& ctx) {
     hcsv << "\n";
   }
   s["harmonics"] = harm;
-  WriteFileAtomically(ctx.out_dir / "harmonics.csv", hcsv.str());
+  WriteCsvAtomically(ctx.out_dir / "harmonics.csv", hcsv.str());
 
   std::ostringstream fcsv;
   fcsv << "# hydroflex " << HF_VERSION << ": unsteady forces of case " << c.name << " at J = " << J
@@ -86,7 +87,7 @@ Status UnsteadyAnalysis(AnalysisContext& ctx) {
     for (int q = 0; q < 6; ++q) fcsv << ',' << FormatNumber(r.total(i, q));
     fcsv << ',' << FormatNumber(r.kutta_residual[i]) << ',' << r.kutta_iterations[i] << "\n";
   }
-  WriteFileAtomically(ctx.out_dir / "unsteady_forces.csv", fcsv.str());
+  WriteCsvAtomically(ctx.out_dir / "unsteady_forces.csv", fcsv.str());
 
   if (o.keep_fields) {
     const PanelMesh& mesh = ctx.meshes.panels;
@@ -108,8 +109,7 @@ Status UnsteadyAnalysis(AnalysisContext& ctx) {
     pvd << "</Collection>\n</VTKFile>\n";
     WriteFileAtomically(ctx.out_dir / "panels.pvd", pvd.str());
   }
-  RunPlotScript("unsteady_forces.py", "'" + ctx.out_dir.string() + "' --blades " + std::to_string(r.blades) + " --title '" +
-                                          c.name + "'",
+  RunPlotScript("unsteady_forces.py", {ctx.out_dir.string(), "--blades", std::to_string(r.blades), "--title=" + c.name}, ctx.out_dir,
                 "unsteady_forces.png", ctx.out);
   ctx.out << "  unsteady    : J " << J << ", step " << o.step_deg << " deg (" << n << " per revolution), "
           << r.revolutions << " revolutions (" << StatusName(r.status.code) << ", last change "

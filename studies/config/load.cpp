@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
@@ -11,6 +12,10 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <system_error>
+
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
 #include "hf/config.hpp"
 #include "parametrization/geometry/design_vector.hpp"
@@ -38,20 +43,51 @@ std::optional<long long> ParseIntText(const std::string& s) {
   return out;
 }
 
-std::optional<double> ParseDoubleText(const std::string& s) {
+/// True when `s` is a decimal integer ("+12", "-3", "99999999999999999999"), whatever its size.
+bool LooksLikeInteger(const std::string& s) {
+  std::size_t i = !s.empty() && (s[0] == '+' || s[0] == '-') ? 1 : 0;
+  if (i == s.size()) return false;
+  for (; i < s.size(); ++i)
+    if (s[i] < '0' || s[i] > '9') return false;
+  return true;
+}
+
+/// How a number's text parses: a value, or too large for a double ("1e400"), or not a number.
+enum class NumberText { kValue, kOverflow, kInvalid };
+
+NumberText ParseDoubleChecked(const std::string& s, double* value) {
   static const std::map<std::string, double> special = {
       {".inf", HUGE_VAL}, {".Inf", HUGE_VAL}, {".INF", HUGE_VAL}, {"+.inf", HUGE_VAL},
       {"+.Inf", HUGE_VAL}, {"+.INF", HUGE_VAL}, {"-.inf", -HUGE_VAL}, {"-.Inf", -HUGE_VAL},
       {"-.INF", -HUGE_VAL}, {"inf", HUGE_VAL}, {"-inf", -HUGE_VAL}};
-  if (auto it = special.find(s); it != special.end()) return it->second;
+  if (auto it = special.find(s); it != special.end()) {
+    *value = it->second;
+    return NumberText::kValue;
+  }
   std::string_view v = s;
   if (!v.empty() && v.front() == '+') v.remove_prefix(1);
   double out = 0.0;
   auto res = std::from_chars(v.data(), v.data() + v.size(), out);
-  if (v.empty() || res.ec != std::errc() || res.ptr != v.data() + v.size() || std::isnan(out)) {
-    return std::nullopt;
+  if (v.empty() || res.ptr != v.data() + v.size()) return NumberText::kInvalid;
+  if (res.ec == std::errc::result_out_of_range) {
+    // Assumption: a literal outside the double range with a negative exponent ("1e-400") is below
+    // the smallest double and reads as a signed zero; any other ("1e400", 400 digits) overflows.
+    const auto e = v.find_first_of("eE");
+    if (e != std::string_view::npos && e + 1 < v.size() && v[e + 1] == '-') {
+      *value = v.front() == '-' ? -0.0 : 0.0;
+      return NumberText::kValue;
+    }
+    return NumberText::kOverflow;
   }
-  return out;
+  if (res.ec != std::errc() || std::isnan(out)) return NumberText::kInvalid;
+  *value = out;
+  return NumberText::kValue;
+}
+
+std::optional<double> ParseDoubleText(const std::string& s) {
+  double v = 0.0;
+  if (ParseDoubleChecked(s, &v) != NumberText::kValue) return std::nullopt;
+  return v;
 }
 
 std::optional<bool> ParseBoolText(const std::string& s) {
@@ -239,6 +275,105 @@ class Locator {
 
 // ---------------------------------------------------------------------------------------------
 
+/// A first pass over the YAML events of the text, before any node is built: the text must hold one
+/// document, no tags and no nesting deeper than kMaxYamlDepth. yaml-cpp builds its nodes
+/// recursively and gives up only at depth 2000 with a bare "bad file" (yaml-cpp 0.7), so deep
+/// nesting is refused here, at the position where it passes the limit.
+class StructureCheck : public YAML::EventHandler {
+ public:
+  /// Thrown from the event callbacks (yaml-cpp's parser is C++ and lets it through).
+  struct Problem {
+    YAML::Mark mark;
+    std::string message;
+  };
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ == 2) second_ = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override {
+    if (depth_ > 0) Node(mark, "?");  // a top-level null is an empty document ("---" at the end)
+  }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { Node(mark, "?"); }
+  void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t, const std::string&) override {
+    Node(mark, tag);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    Open(mark, tag);
+  }
+  void OnSequenceEnd() override { --depth_; }
+  void OnMapStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    Open(mark, tag);
+  }
+  void OnMapEnd() override { --depth_; }
+
+ private:
+  void Node(const YAML::Mark& mark, const std::string& tag) const {
+    if (documents_ > 1) {
+      throw Problem{second_, "a second YAML document starts here ('---'): a case file holds one document "
+                             "(remove this line and what follows, or merge it into the first document)"};
+    }
+    // "?" marks a plain value and "!" a quoted one; anything else was written as a tag.
+    if (tag != "?" && tag != "!") {
+      throw Problem{mark, "YAML tag '" + tag + "' is not supported: case files use plain values "
+                          "(remove the tag; quote a value to make it a string)"};
+    }
+  }
+  void Open(const YAML::Mark& mark, const std::string& tag) {
+    Node(mark, tag);
+    if (++depth_ > kMaxYamlDepth) {
+      throw Problem{mark, "lists and mappings are nested more than " + std::to_string(kMaxYamlDepth) +
+                              " levels deep here (a case file needs at most 5)"};
+    }
+  }
+
+  int documents_ = 0;
+  int depth_ = 0;
+  YAML::Mark second_;
+};
+
+/// `s` for a message: bytes outside printable ASCII as \xNN, at most `max` bytes shown.
+std::string Printable(const std::string& s, std::size_t max = 60) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size() && i < max; ++i) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c >= 0x20 && c < 0x7f && c != '\\') {
+      out += static_cast<char>(c);
+    } else {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02X", c);
+      out += buf;
+    }
+  }
+  if (s.size() > max) out += "... (" + std::to_string(s.size()) + " bytes)";
+  return out;
+}
+
+/// Decodes the UTF-8 sequence at s[i]: its code point and length, or length 0 when it is not valid
+/// UTF-8 (RFC 3629: no overlong forms, no surrogates, at most U+10FFFF).
+std::pair<char32_t, std::size_t> DecodeUtf8(const std::string& s, std::size_t i) {
+  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = b(i);
+  const std::size_t n = c < 0x80                 ? 1
+                        : c >= 0xC2 && c <= 0xDF ? 2
+                        : c >= 0xE0 && c <= 0xEF ? 3
+                        : c >= 0xF0 && c <= 0xF4 ? 4
+                                                 : 0;
+  if (n == 0 || i + n > s.size()) return {0, 0};
+  char32_t cp = n == 1 ? c : n == 2 ? c & 0x1F : n == 3 ? c & 0x0F : c & 0x07;
+  for (std::size_t k = 1; k < n; ++k) {
+    if ((b(i + k) & 0xC0) != 0x80) return {0, 0};
+    cp = (cp << 6) | (b(i + k) & 0x3F);
+  }
+  const bool overlong = (n == 3 && cp < 0x800) || (n == 4 && cp < 0x10000);
+  if (overlong || (cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF) return {0, 0};
+  return {cp, n};
+}
+
+// ---------------------------------------------------------------------------------------------
+
 /// Radial tables of a propeller, whether inline or from the CSV file.
 struct Tables {
   std::vector<double> r, chord, pitch, skew, rake, camber, thickness;
@@ -249,9 +384,16 @@ class Loader {
  public:
   Loader(const std::string& text, std::filesystem::path source) : file_(std::move(source)) {
     try {
-      root_ = YAML::Load(text);
+      std::istringstream in(text);
+      YAML::Parser parser(in);
+      StructureCheck check;
+      while (parser.HandleNextDocument(check)) {
+      }
+      root_ = YAML::Load(text);  // the first (and only) document
+    } catch (const StructureCheck::Problem& p) {
+      throw ConfigError(file_, Line(p.mark), Col(p.mark), "", p.message);
     } catch (const YAML::ParserException& e) {
-      throw ConfigError(file_, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg);
+      throw ConfigError(file_, Line(e.mark), Col(e.mark), "", "YAML syntax error: " + e.msg);
     }
   }
 
@@ -367,7 +509,8 @@ class Loader {
     if (Has("flow.wake_file")) {
       const std::filesystem::path rel = Str("flow.wake_file");
       const std::filesystem::path wf = rel.is_absolute() ? rel : file_.parent_path() / rel;
-      if (!std::filesystem::is_regular_file(wf)) throw FailValue("flow.wake_file", -1, "cannot open '" + wf.string() + "'");
+      if (const std::string problem = InputFileProblem(wf, kMaxTableFileBytes); !problem.empty())
+        throw FailValue("flow.wake_file", -1, "cannot open the wake file '" + wf.string() + "': it " + problem);
       cfg.flow.wake_file = std::filesystem::absolute(wf).lexically_normal();
       cfg.flow.wake = std::make_shared<const WakeField>(ReadWakeFile(cfg.flow.wake_file));
     } else {
@@ -393,8 +536,9 @@ class Loader {
     if (Has("output.reference_csv")) {
       const std::filesystem::path rel = Str("output.reference_csv");
       const std::filesystem::path ref = rel.is_absolute() ? rel : file_.parent_path() / rel;
-      if (!std::filesystem::is_regular_file(ref))
-        throw FailValue("output.reference_csv", -1, "cannot open '" + ref.string() + "'");
+      // Read by the plot script; checked here so a bad file is refused before anything is written.
+      if (const std::string problem = InputFileProblem(ref, kMaxTableFileBytes); !problem.empty())
+        throw FailValue("output.reference_csv", -1, "cannot open '" + ref.string() + "': it " + problem);
       cfg.output.reference_csv = std::filesystem::absolute(ref).lexically_normal();
     }
     cfg.resolved = Resolve(cfg);
@@ -408,7 +552,9 @@ class Loader {
 
   ConfigError Fail(const YAML::Node& at, const std::string& key, const std::string& message) const {
     YAML::Mark m = at.Mark();
-    if (m.line < 0 && key_marks_.count(key)) m = key_marks_.at(key);
+    // yaml-cpp marks a missing value ("diameter:" then a line break) at the next token, often on
+    // the next line: such an error is reported at its key.
+    if ((m.line < 0 || at.IsNull()) && key_marks_.count(key)) m = key_marks_.at(key);
     return ConfigError(file_, Line(m), Col(m), key, message);
   }
   ConfigError FailAt(const YAML::Mark& m, const std::string& key, const std::string& message) const {
@@ -615,6 +761,7 @@ class Loader {
     const bool e = v.quantity == "youngs_modulus";
     if (e && v.mode != "scale")
       throw Fail(item["mode"] ? item["mode"] : item, at + ".mode", "youngs_modulus is a scale factor on E: use mode: scale");
+    CheckVariableLimits(v, item, at, cfg);
     // The parametrization's checks (design_vector.hpp), reported at this entry's node.
     try {
       if (e) {
@@ -636,11 +783,55 @@ class Loader {
     }
   }
 
+  /// The bounds of a design variable, from the schema range of its quantity: an offset (mode offset,
+  /// or the tip value of mode linear) no wider than that range (an offset of rake_over_D in [-1, 1]
+  /// lies in [-2, 2]); a scale factor of a blade quantity in [0, kMaxBladeScale]; a scale of Young's
+  /// modulus that keeps E in the range of material.youngs_modulus.
+  void CheckVariableLimits(const OptimizeVariableConfig& v, const YAML::Node& item, const std::string& at,
+                           const RunConfig& cfg) const {
+    // Assumption: a design study scales a blade quantity by less than 10 (the shipped studies use
+    // 0.7-1.6); a larger factor leaves every range the schema allows for that quantity.
+    constexpr double kMaxBladeScale = 10.0;
+    static const std::map<std::string, std::string> key_of = {
+        {"chord", "chord_over_D"}, {"pitch", "pitch_over_D"},   {"skew", "skew_deg"},
+        {"rake", "rake_over_D"},   {"camber", "camber_over_c"}, {"thickness", "thickness"}};
+    const bool e = v.quantity == "youngs_modulus";
+    const std::string path =
+        e ? std::string("material.youngs_modulus") : std::string(kDistributions) + "." + key_of.at(v.quantity);
+    const KeySpec& spec = *FindKey(path);
+    HF_VERIFY(spec.min && spec.max, "no finite range for " << spec.path);
+    double lo = 0.0, hi = 0.0;
+    std::string why;
+    if (e) {
+      lo = spec.min->value / cfg.material.youngs_modulus;
+      hi = spec.max->value / cfg.material.youngs_modulus;
+      why = "E = " + FormatNumber(cfg.material.youngs_modulus) + " Pa times the scale must stay in " +
+            spec.RangeText() + " Pa (material.youngs_modulus)";
+    } else if (v.mode == "scale") {
+      lo = 0.0;
+      hi = kMaxBladeScale;
+      why = "a scale factor of a blade quantity lies in [0, " + FormatNumber(kMaxBladeScale) + "]";
+    } else {
+      hi = spec.max->value - spec.min->value;
+      lo = -hi;
+      why = "an offset of " + LastComponent(spec.path) + " cannot exceed the width of its range " +
+            spec.RangeText();
+    }
+    for (const char* field : {"lower", "upper"}) {
+      const double b = std::string(field) == "lower" ? v.lower : v.upper;
+      if (b < lo || b > hi) {
+        throw Fail(item[field], at + "." + field,
+                   std::string(field) + " bound " + item[field].Scalar() + " of '" + v.name + "' is outside [" +
+                       FormatNumber(lo) + ", " + FormatNumber(hi) + "]: " + why);
+      }
+    }
+  }
+
   /// The optimize.* keys (analysis: optimize), after the schema checks.
   OptimizeConfig BuildOptimize(const RunConfig& cfg) const {
     OptimizeConfig o;
     o.driver = Str("optimize.driver");
-    o.compare_driver = Has("optimize.compare_driver") ? Str("optimize.compare_driver") : "";
+    o.compare_driver = Str("optimize.compare_driver") == "none" ? "" : Str("optimize.compare_driver");
     o.objective = Str("optimize.objective");
     o.stress = Str("optimize.stress");
     o.ks_rho = Double("optimize.ks_rho");
@@ -722,24 +913,31 @@ class Loader {
     double v = 0.0;
     if (integer) {
       auto i = ParseIntText(s);
+      if (!i && LooksLikeInteger(s)) throw Fail(value, path, OutOfRange(spec, s));  // beyond 64 bits
       if (!i) {
         throw Fail(value, path,
                    std::string("expected an integer, got '") + s + "'" + (ParseDoubleText(s) ? " (not a whole number)" : ""));
       }
-      if (std::llabs(*i) > kMaxInt) throw Fail(value, path, "value " + s + " is too large");
+      if (std::llabs(*i) > kMaxInt) throw Fail(value, path, OutOfRange(spec, s));
       v = static_cast<double>(*i);
     } else {
-      auto d = ParseDoubleText(s);
-      if (!d) throw Fail(value, path, "expected a number, got '" + s + "'");
-      v = *d;
+      switch (ParseDoubleChecked(s, &v)) {
+        case NumberText::kOverflow: throw Fail(value, path, OutOfRange(spec, s));
+        case NumberText::kInvalid: throw Fail(value, path, "expected a number, got '" + s + "'");
+        case NumberText::kValue: break;
+      }
       if (!std::isfinite(v)) throw Fail(value, path, "expected a finite number, got '" + s + "'");
     }
-    if (!spec.InRange(v)) {
-      std::string range = spec.RangeText();
-      if (StartsWith(range, "even, ")) range = range.substr(6);
-      throw Fail(value, path, "value " + s + " is outside the allowed range " + range);
-    }
+    if (!spec.InRange(v)) throw Fail(value, path, OutOfRange(spec, s));
     if (spec.even && static_cast<long long>(v) % 2 != 0) throw Fail(value, path, "value " + s + " must be even");
+  }
+
+  /// "value TEXT is outside the allowed range [a, b]" (the schema's range without "even, ").
+  static std::string OutOfRange(const KeySpec& spec, const std::string& text) {
+    std::string range = spec.RangeText();
+    if (StartsWith(range, "even, ")) range = range.substr(6);
+    if (range.empty()) return "value " + text + " is too large";
+    return "value " + text + " is outside the allowed range " + range;
   }
 
   // --- typed access (value as given, or the schema default) -----------------------------------
@@ -778,14 +976,14 @@ class Loader {
     return *v;
   }
 
+  /// case.name, or the file stem that stands for it (CaseNameProblem).
   void CheckName(const std::string& name) const {
-    const bool bad = name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos ||
-                     name.find('\\') != std::string::npos;
-    if (bad) {
-      const std::string msg = "'" + name + "' cannot name an output folder (no '/', '\\', '.' or '..')";
-      if (Has("case.name")) throw FailValue("case.name", -1, msg);
-      throw ConfigError(file_, 0, 0, "case.name", msg + "; set case.name");
-    }
+    const std::string problem = CaseNameProblem(name);
+    if (problem.empty()) return;
+    if (Has("case.name")) throw FailValue("case.name", -1, problem);
+    throw ConfigError(file_, 0, 0, "case.name",
+                      "the file name '" + Printable(name) + "' cannot be the default case name: " + problem +
+                          "; set case.name in the file");
   }
 
   // --- phase 2: propeller tables --------------------------------------------------------------
@@ -852,8 +1050,10 @@ class Loader {
     const YAML::Node& node = values_.at(kDistributionsFile);
     const std::filesystem::path rel = node.Scalar();
     const std::filesystem::path path = rel.is_absolute() ? rel : file_.parent_path() / rel;
-    std::ifstream in(path);
-    if (!in) throw Fail(node, kDistributionsFile, "cannot open '" + path.string() + "'");
+    std::string content;
+    if (const std::string problem = ReadInputFile(path, kMaxTableFileBytes, &content); !problem.empty())
+      throw Fail(node, kDistributionsFile, "cannot open '" + path.string() + "': it " + problem);
+    std::istringstream in(content);
     const bool over_d = Str("geometry.propeller.thickness_reference") == "diameter";
     // CSV column -> schema list name, and whether the column is required.
     const std::vector<std::tuple<std::string, std::string, bool>> columns = {
@@ -915,13 +1115,20 @@ class Loader {
           continue;
         }
         const auto& [text, column] = fields[static_cast<std::size_t>(it->second)];
-        auto v = ParseDoubleText(text);
-        if (!v || !std::isfinite(*v)) {
-          throw ConfigError(path, line_no, column, key,
-                            "column '" + col + "', station " + std::to_string(station) + ": expected a number, got '" +
-                                text + "'");
+        const std::string at = "column '" + col + "', station " + std::to_string(station) + ": ";
+        double v = 0.0;
+        const NumberText parsed = ParseDoubleChecked(text, &v);
+        const KeySpec& spec = *FindKey(std::string(kDistributions) + "." + name);
+        // The same range as the inline list (schema.cpp), so a table cannot bring in what the case
+        // could not.
+        const bool finite = parsed == NumberText::kValue && std::isfinite(v);
+        if (parsed == NumberText::kOverflow || (finite && !spec.InRange(v))) {
+          throw ConfigError(path, line_no, column, key, at + OutOfRange(spec, text) + " (" + spec.path + ")");
         }
-        t.text[name].push_back(FormatNumber(*v));
+        if (!finite) {
+          throw ConfigError(path, line_no, column, key, at + "expected a number, got '" + text + "'");
+        }
+        t.text[name].push_back(FormatNumber(v));
       }
       csv_lines_.push_back(line_no);
     }
@@ -1136,12 +1343,95 @@ ConfigError::ConfigError(std::filesystem::path file, int line, int column, std::
       key_(std::move(key)),
       message_(std::move(message)) {}
 
-RunConfig LoadRunConfig(const std::filesystem::path& path) {
+std::string InputFileProblem(const std::filesystem::path& path, std::uintmax_t max_bytes) {
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);  // follows symbolic links
+  if (st.type() == std::filesystem::file_type::not_found) return "does not exist";
+  if (ec) return "cannot be read (" + ec.message() + ")";
+  switch (st.type()) {
+    case std::filesystem::file_type::regular: break;
+    case std::filesystem::file_type::directory: return "is a directory, not a file";
+    case std::filesystem::file_type::character: return "is a character device, not a regular file";
+    case std::filesystem::file_type::block: return "is a block device, not a regular file";
+    case std::filesystem::file_type::fifo: return "is a FIFO (named pipe), not a regular file";
+    case std::filesystem::file_type::socket: return "is a socket, not a regular file";
+    default: return "is not a regular file";
+  }
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec) return "cannot be read (" + ec.message() + ")";
+  if (size > max_bytes) {
+    return "is " + std::to_string(size) + " bytes, more than the limit of " + std::to_string(max_bytes >> 20) +
+           " MiB for this file";
+  }
+  return "";
+}
+
+std::string ReadInputFile(const std::filesystem::path& path, std::uintmax_t max_bytes, std::string* text) {
+  if (std::string problem = InputFileProblem(path, max_bytes); !problem.empty()) return problem;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path, 0, 0, "", "cannot open the case file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return LoadRunConfigFromString(text.str(), path);
+  if (!in) return "cannot be opened";
+  text->clear();
+  char buf[1 << 16];
+  while (in) {
+    in.read(buf, sizeof buf);
+    text->append(buf, static_cast<std::size_t>(in.gcount()));
+    // A regular file may still be endless (some /proc and /sys files report size 0) or grow.
+    if (text->size() > max_bytes) {
+      return "holds more than the limit of " + std::to_string(max_bytes >> 20) + " MiB for this file";
+    }
+  }
+  if (in.bad()) return "cannot be read";
+  return "";
+}
+
+std::string CaseNameProblem(const std::string& name) {
+  const std::string allowed =
+      " (a case name becomes the output folder: ASCII letters, digits, '-', '_', '+', '.' and spaces, "
+      "starting with a letter, a digit or '_', not ending with a space, at most " +
+      std::to_string(kMaxCaseNameBytes) + " bytes)";
+  if (name.empty()) return "the case name is empty" + allowed;
+  if (name.size() > kMaxCaseNameBytes) {
+    return "the case name has " + std::to_string(name.size()) + " bytes, more than " +
+           std::to_string(kMaxCaseNameBytes) + allowed;
+  }
+  const auto is_alnum = [](unsigned char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+  };
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const auto c = static_cast<unsigned char>(name[i]);
+    const std::string at = " at byte " + std::to_string(i + 1);
+    char code[16];
+    if (c < 0x20 || c == 0x7f) {
+      std::snprintf(code, sizeof code, "0x%02X", c);
+      return std::string("control character ") + code + at + " is not allowed" + allowed;
+    }
+    if (c >= 0x80) {
+      const auto [cp, n] = DecodeUtf8(name, i);
+      if (n == 0) {
+        std::snprintf(code, sizeof code, "0x%02X", c);
+        return std::string("the case name is not valid UTF-8 (byte ") + code + at + ")" + allowed;
+      }
+      std::snprintf(code, sizeof code, "U+%04X", static_cast<unsigned>(cp));
+      return std::string("non-ASCII character ") + code + at + " is not allowed" + allowed;
+    }
+    if (!is_alnum(c) && c != '-' && c != '_' && c != '+' && c != '.' && c != ' ') {
+      return std::string("character '") + static_cast<char>(c) + "'" + at + " is not allowed" + allowed;
+    }
+  }
+  const auto first = static_cast<unsigned char>(name.front());
+  if (!is_alnum(first) && first != '_') {
+    return std::string("the case name starts with '") + name.front() + "'" + allowed;
+  }
+  if (name.back() == ' ') return "the case name ends with a space" + allowed;
+  return "";
+}
+
+RunConfig LoadRunConfig(const std::filesystem::path& path) {
+  std::string text;
+  if (std::string problem = ReadInputFile(path, kMaxCaseFileBytes, &text); !problem.empty()) {
+    throw ConfigError(path, 0, 0, "", "cannot open the case file: it " + problem);
+  }
+  return LoadRunConfigFromString(text, path);
 }
 
 RunConfig LoadRunConfigFromString(const std::string& yaml, const std::filesystem::path& source) {

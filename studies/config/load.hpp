@@ -14,8 +14,13 @@
 ///     "geometry.propeller.distributions.r_over_R[3]"; the loader maps that key back to the YAML node
 ///     (the list element when indexed, the nearest existing parent when the key is absent, the CSV
 ///     line when the distributions come from distributions_file).
+///
+/// Before any of that, every input file (the case, distributions_file, flow.wake_file,
+/// output.reference_csv) must be a regular file no larger than its limit (ReadInputFile), and the
+/// YAML text must hold one document, no tags and no nesting deeper than kMaxYamlDepth.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -44,6 +49,38 @@ class ConfigError : public std::runtime_error {
   int line_ = 0, column_ = 0;
   std::string key_, message_;
 };
+
+/// Largest case file read [bytes]: 4 MiB. The shipped cases are 2-8 KB; a case with every key and
+/// a 1000-station inline table stays below 100 KB, so the limit leaves a factor of 40 and stops
+/// `hydroflex check /dev/zero`-like inputs before they fill the memory.
+inline constexpr std::uintmax_t kMaxCaseFileBytes = std::uintmax_t{4} << 20;
+/// Largest table read (distributions_file, flow.wake_file, output.reference_csv) [bytes]: 64 MiB.
+/// The largest realistic wake grid (1 deg x 100 radii x 5 columns) is about 2 MB.
+inline constexpr std::uintmax_t kMaxTableFileBytes = std::uintmax_t{64} << 20;
+/// Deepest nesting of YAML mappings and lists accepted (a case needs 4: section, sub-section,
+/// design-variable list, its mapping). Deeper text is refused before yaml-cpp builds nodes from it.
+inline constexpr int kMaxYamlDepth = 64;
+
+/// What is wrong with `path` as an input file of at most `max_bytes`, or "" when it is a regular
+/// file (after symbolic links) within the limit: "does not exist", "is a directory, not a file",
+/// "is a character device, not a regular file", "is a FIFO ...", "is N bytes, more than the limit
+/// of M MiB". Only the file's status is read, so a FIFO or a device is never opened.
+std::string InputFileProblem(const std::filesystem::path& path, std::uintmax_t max_bytes);
+
+/// Reads the whole of `path` into `text` after InputFileProblem passed, never more than max_bytes
+/// (a file that grows while it is read is refused too). Returns "" or what is wrong, as
+/// InputFileProblem, or "cannot be read".
+std::string ReadInputFile(const std::filesystem::path& path, std::uintmax_t max_bytes, std::string* text);
+
+/// Why `name` cannot be a case name (docs/conventions.md 6), or "" when it can. A case name becomes
+/// the output folder results/<name>/, the name of best_design.yaml's case and plot titles, so it is
+/// restricted to ASCII letters, digits, '-', '_', '+', '.' and spaces; it starts with a letter, a
+/// digit or '_' (no hidden folder, nothing an option parser reads as an option, not only dots or
+/// spaces), does not end with a space and has at most kMaxCaseNameBytes bytes. Non-ASCII letters
+/// are refused on purpose: folder names then stay portable and safe in every shell and plot.
+std::string CaseNameProblem(const std::string& name);
+/// Longest case name [bytes]; best_design.yaml appends "_optimised" (10 bytes).
+inline constexpr std::size_t kMaxCaseNameBytes = 100;
 
 /// Loads and validates a case file. Throws ConfigError on any invalid input; never writes anything.
 RunConfig LoadRunConfig(const std::filesystem::path& path);

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <limits>
 #include <sstream>
 
 #include "parametrization/geometry/blade_geometry.hpp"
@@ -14,7 +13,41 @@
 namespace hf {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Physical ranges of the case keys. Every physical key has a finite range that admits any real
+// propeller, foil or test rig with a margin, and refuses values that no computation can mean
+// (diameter 1e200, E 1e300): those overflow, or make every later check meaningless. Rationale
+// (real span and its source -> range; margin = factor between the real extreme and the bound):
+//
+//   key                       range               real span                                    margin
+//   diameter                  [0.01, 30] m        0.1-0.3 m tunnel models (DTMB 4119 0.3048 m)   10 below
+//                                                 to 10-11 m (largest container-ship propellers) 2.7 above
+//   chord_over_D              [0, 2]              c/D <= 0.6 (wide-bladed, EAR ~1.2; 4119 0.46)  3
+//   pitch_over_D, wake P/D    (0, 5]              P/D 0.5-2 (surface-piercing, high-speed)       2.5
+//   skew_deg                  (-90, 90)           tip skew <= ~70 deg (highly skewed); PropellerParams::Validate
+//   rake_over_D               [-1, 1]             |x/D| <= 0.15 (15 deg rake at the tip)         7
+//   camber_over_c, foil f0/c  (-0.25, 0.25)       f0/c <= 0.05; PropellerParams/FoilParams::Validate
+//   thickness (t0/c or t0/D)  [0, 1)              t0/c <= 0.35 at the root; t0 < c (Validate)
+//   foil span, chord          [0.001, 100] m      5 cm test plates (S4 0.3 m) to ~10 m rudders   50 / 10
+//   foil thickness            [0, 10] m           t0 < chord (Validate); plates are mm to cm
+//   hub lengths               (0, 5] D            hub 0.1-0.5 D upstream and downstream          10
+//   youngs_modulus            [1e5, 1e12] Pa      1-10 MPa silicone rubber (flexible models),   10 below
+//                                                 1-4 GPa polymers, 45-210 GPa metals, 411 GPa W 2.4 above
+//   material.density          [10, 25000] kg/m^3  30 (foams) to 19300 (tungsten); osmium 22590 densest element
+//   flow.density              [0.1, 2000] kg/m^3  air 1.2 (in-air tests), water 998-1025, brine 1200   10 / 1.7
+//   rpm, rpm_max, rpm_min/max [0, 60000] rev/min  60-300 ships, ~1000-3000 tunnel models,        2
+//                                                 up to ~30000 for small high-speed test rotors
+//   advance ratio(s) J        (0, 5]              K_T vanishes near J = P/D <= 2                 2.5
+//   face_pressure             [-1e8, 1e8] Pa      mean loading 1e4-3e5 Pa, suction peaks ~1e6    100
+//   time steps, revolutions   as the solvers' option structs allow (unsteady.step_deg = mesh.wake.panel_angle_deg)
+//   optimiser bounds          load.cpp CheckVariableLimits: offsets within the width of the quantity's
+//                             range, blade scale factors in [0, 10], E times its scale inside [1e5, 1e12] Pa
+// Integer counts (panels, modes, points, iterations) carry the limits of the option structs
+// (MeshOptions::Validate and the solvers'); the wake-file values are bounded in wake_file.hpp.
+constexpr double kMaxRpm = 60000.0;    // [rev/min]
+constexpr double kMaxPitch = 5.0;      // P/D [-]
+constexpr double kMaxAdvance = 5.0;    // J [-]
+constexpr double kMaxHubLength = 5.0;  // [D]
 
 std::string Num(double v) { return FormatNumber(v); }
 
@@ -67,7 +100,9 @@ std::vector<KeySpec> BuildSchema() {
   const std::string p = "geometry.propeller.";
   const std::string f = "geometry.foil.";
   std::vector<KeySpec> s = {
-      K("case.name", T::kString, "name of the case; the default output folder is results/<name>/")
+      K("case.name", T::kString,
+        "name of the case; the default output folder is results/<name>/. ASCII letters, digits, '-', '_', '+', '.' and"
+        " spaces, first a letter, digit or '_', no trailing space, at most 100 bytes (the file stem must obey it too)")
           .Note("file stem"),
       K("case.analysis", T::kEnum, "what `hydroflex run` computes")
           .Def("mesh")
@@ -79,7 +114,7 @@ std::vector<KeySpec> BuildSchema() {
       K(p + "blades", T::kInt, "number of blades Z").Def(std::to_string(prop.blades)).Units("-")
           .Min(Incl(1)).Max(Incl(12)),
       K(p + "diameter", T::kDouble, "propeller diameter D").Def(Num(prop.diameter)).Units("m")
-          .Min(Excl(0)).Max(Excl(kInf)),
+          .Min(Incl(0.01)).Max(Incl(30)),
       K(p + "hub_ratio", T::kDouble, "hub radius over tip radius r_h/R (first section)")
           .Def(Num(prop.hub_ratio)).Units("-").Min(Excl(0)).Max(Excl(0.6)),
       K(p + "tip_cut", T::kDouble, "r/R of the last section (the blade is cut there when its tip chord vanishes)")
@@ -97,33 +132,35 @@ std::vector<KeySpec> BuildSchema() {
       K(p + "distributions.r_over_R", T::kDoubleList, "stations r/R of the radial tables, strictly increasing")
           .Req().Units("-").Min(Incl(0)).Max(Incl(1)),
       K(p + "distributions.chord_over_D", T::kDoubleList, "chord c/D at each station (0 allowed at the tip only)")
-          .Req().Units("-").Min(Incl(0)),
-      K(p + "distributions.pitch_over_D", T::kDoubleList, "nose-tail pitch P/D at each station").Req().Units("-"),
+          .Req().Units("-").Min(Incl(0)).Max(Incl(2)),
+      K(p + "distributions.pitch_over_D", T::kDoubleList, "nose-tail pitch P/D at each station").Req().Units("-")
+          .Min(Excl(0)).Max(Incl(kMaxPitch)),
       K(p + "distributions.skew_deg", T::kDoubleList, "skew angle of the mid-chord point, positive skewed back")
-          .Note("zeros").Units("deg"),
+          .Note("zeros").Units("deg").Min(Excl(-90)).Max(Excl(90)),
       K(p + "distributions.rake_over_D", T::kDoubleList, "rake x_m/D of the mid-chord point, positive downstream")
-          .Note("zeros").Units("-"),
+          .Note("zeros").Units("-").Min(Incl(-1)).Max(Incl(1)),
       K(p + "distributions.camber_over_c", T::kDoubleList, "maximum camber f0/c at each station")
-          .Note("zeros").Units("-"),
+          .Note("zeros").Units("-").Min(Excl(-0.25)).Max(Excl(0.25)),
       K(p + "distributions.thickness", T::kDoubleList, "maximum thickness t0/c or t0/D (see thickness_reference)")
-          .Req().Units("-").Min(Incl(0)),
+          .Req().Units("-").Min(Incl(0)).Max(Excl(1)),
       K(p + "distributions_file", T::kString,
         "CSV of the distributions, relative to the case file (columns r_R,c_D,P_D,skew_deg,rake_D,tmax_c|tmax_D,fmax_c; '#' comments); excludes the inline lists")
           .Note("none"),
       // --- foil -------------------------------------------------------------------------------
       K(f + "span", T::kDouble, "span from the clamped root to the tip").Def(Num(foil.span)).Units("m")
-          .Min(Excl(0)).Max(Excl(kInf)),
-      K(f + "chord", T::kDouble, "root chord").Def(Num(foil.chord)).Units("m").Min(Excl(0)).Max(Excl(kInf)),
+          .Min(Incl(0.001)).Max(Incl(100)),
+      K(f + "chord", T::kDouble, "root chord").Def(Num(foil.chord)).Units("m").Min(Incl(0.001)).Max(Incl(100)),
       K(f + "planform", T::kEnum, "chord distribution over the span")
           .Def(PlanformName(foil.planform)).Allowed(PlanformNames()),
       K(f + "tip_cut", T::kDouble, "y/span of the last section (elliptic planform: < 1)")
           .Def(Num(foil.tip_cut)).Units("-").Min(Excl(0)).Max(Incl(1)),
-      K(f + "thickness_over_chord", T::kDouble, "maximum thickness t0/c (ignored when thickness > 0)")
-          .Def(Num(foil.thickness_over_chord)).Units("-").Min(Incl(0)).Max(Excl(kInf)),
+      K(f + "thickness_over_chord", T::kDouble,
+        "maximum thickness t0/c (ignored when thickness > 0; below 1e-4 no solid mesh is sound)")
+          .Def(Num(foil.thickness_over_chord)).Units("-").Min(Incl(1e-4)).Max(Excl(1)),
       K(f + "thickness", T::kDouble, "absolute maximum thickness t0 (plates); 0 = use thickness_over_chord")
-          .Def(Num(foil.thickness)).Units("m").Min(Incl(0)).Max(Excl(kInf)),
+          .Def(Num(foil.thickness)).Units("m").Min(Incl(0)).Max(Incl(10)),
       K(f + "camber_over_chord", T::kDouble, "maximum camber f0/c").Def(Num(foil.camber_over_chord)).Units("-")
-          .Min(Excl(-1)).Max(Excl(1)),
+          .Min(Excl(-0.25)).Max(Excl(0.25)),
       K(f + "twist_deg", T::kDouble, "linear pre-twist about the mid-chord line at the tip, positive raises the LE")
           .Def(Num(foil.twist_deg)).Units("deg").Min(Incl(-90)).Max(Incl(90)),
       K(f + "section.thickness", T::kEnum, "thickness form of the sections")
@@ -134,9 +171,9 @@ std::vector<KeySpec> BuildSchema() {
           .Def(foil.section.closed_trailing_edge() ? "closed" : "blunt").Allowed({"closed", "blunt"}),
       // --- mesh -------------------------------------------------------------------------------
       K("mesh.chordwise_panels", T::kInt, "NC: BEM panels around a section (NC/2 per side; NC/2 solid elements chordwise)")
-          .Def(std::to_string(mesh.chordwise_panels)).Units("-").Even().Min(Incl(4)),
+          .Def(std::to_string(mesh.chordwise_panels)).Units("-").Even().Min(Incl(4)).Max(Incl(400)),
       K("mesh.spanwise_panels", T::kInt, "MR: spanwise strips (= solid elements along the span)")
-          .Def(std::to_string(mesh.spanwise_panels)).Units("-").Min(Incl(1)),
+          .Def(std::to_string(mesh.spanwise_panels)).Units("-").Min(Incl(1)).Max(Incl(200)),
       K("mesh.chordwise_spacing", T::kEnum, "chordwise stations: cosine clusters at LE and TE")
           .Def(SpacingName(mesh.chordwise_spacing)).Allowed({"cosine", "uniform"}),
       K("mesh.spanwise_spacing", T::kEnum, "spanwise rows (half_cosine_tip clusters at the tip)")
@@ -152,50 +189,50 @@ std::vector<KeySpec> BuildSchema() {
         "wake pitch: the local blade pitch (geometric), pitch_over_D everywhere (constant), or a per-radius table")
           .Def(mesh.wake.pitch).Allowed({"geometric", "constant", "table"}),
       K("mesh.wake.table_r_over_R", T::kDoubleList, "radii r/R of the wake pitch table (pitch: table)")
-          .Note("none").Units("-"),
+          .Note("none").Units("-").Min(Incl(0)).Max(Incl(1)),
       K("mesh.wake.table_pitch_over_D", T::kDoubleList, "wake pitch P_w/D at table_r_over_R (pitch: table)")
-          .Note("none").Units("-").Min(Excl(0)),
+          .Note("none").Units("-").Min(Excl(0)).Max(Incl(kMaxPitch)),
       K("mesh.wake.pitch_over_D", T::kDouble, "wake pitch P/D when pitch is constant")
-          .Def(Num(mesh.wake.pitch_over_D)).Units("-").Min(Excl(0)).Max(Excl(kInf)),
+          .Def(Num(mesh.wake.pitch_over_D)).Units("-").Min(Excl(0)).Max(Incl(kMaxPitch)),
       K("mesh.hub.enabled", T::kBool, "hub panels (cylinder with elliptic end closures); disables the root cap")
           .Def(Bool(mesh.hub.enabled)),
       K("mesh.hub.upstream_over_D", T::kDouble, "hub length upstream of the blade LE")
-          .Def(Num(mesh.hub.upstream_over_D)).Units("D").Min(Incl(0)).Max(Excl(kInf)),
+          .Def(Num(mesh.hub.upstream_over_D)).Units("D").Min(Excl(0)).Max(Incl(kMaxHubLength)),
       K("mesh.hub.downstream_over_D", T::kDouble, "hub length downstream of the blade TE")
-          .Def(Num(mesh.hub.downstream_over_D)).Units("D").Min(Incl(0)).Max(Excl(kInf)),
-      K("mesh.hub.nose_over_D", T::kDouble, "axial length of each elliptic end closure")
-          .Def(Num(mesh.hub.nose_over_D)).Units("D").Min(Excl(0)).Max(Excl(kInf)),
+          .Def(Num(mesh.hub.downstream_over_D)).Units("D").Min(Excl(0)).Max(Incl(kMaxHubLength)),
+      K("mesh.hub.nose_over_D", T::kDouble, "axial length of each elliptic end closure (at most the shorter hub length)")
+          .Def(Num(mesh.hub.nose_over_D)).Units("D").Min(Excl(0)).Max(Incl(kMaxHubLength)),
       K("mesh.hub.circumferential_panels", T::kInt, "hub panels around between two blades")
-          .Def(std::to_string(mesh.hub.circumferential_panels)).Units("-").Min(Incl(1)),
+          .Def(std::to_string(mesh.hub.circumferential_panels)).Units("-").Min(Incl(2)).Max(Incl(100)),
       K("mesh.hub.upstream_panels", T::kInt, "hub panels along the upstream part")
-          .Def(std::to_string(mesh.hub.upstream_panels)).Units("-").Min(Incl(1)),
+          .Def(std::to_string(mesh.hub.upstream_panels)).Units("-").Min(Incl(2)).Max(Incl(100)),
       K("mesh.hub.downstream_panels", T::kInt, "hub panels along the downstream part")
-          .Def(std::to_string(mesh.hub.downstream_panels)).Units("-").Min(Incl(1)),
+          .Def(std::to_string(mesh.hub.downstream_panels)).Units("-").Min(Incl(2)).Max(Incl(100)),
       K("mesh.fe.element", T::kEnum, "solid element: hex20r (C3D20R), hex20 (C3D20), hex8 (C3D8), hex8i (C3D8I)")
           .Def(FeElementName(mesh.fe_element)).Allowed(FeElementNames()),
       K("mesh.fe.layers", T::kInt, "solid elements through the thickness").Def(std::to_string(mesh.fe_layers))
           .Units("-").Min(Incl(1)).Max(Incl(8)),
       // --- material, output -------------------------------------------------------------------
       K("material.youngs_modulus", T::kDouble, "Young's modulus E (default: aluminium)")
-          .Def(Num(material.youngs_modulus)).Units("Pa").Min(Excl(0)).Max(Excl(kInf)),
+          .Def(Num(material.youngs_modulus)).Units("Pa").Min(Incl(1e5)).Max(Incl(1e12)),
       K("material.poisson_ratio", T::kDouble, "Poisson's ratio nu").Def(Num(material.poisson_ratio)).Units("-")
           .Min(Excl(-1)).Max(Excl(0.5)),
       K("material.density", T::kDouble, "density rho_s").Def(Num(material.density)).Units("kg/m^3")
-          .Min(Excl(0)).Max(Excl(kInf)),
+          .Min(Incl(10)).Max(Incl(25000)),
       // --- operating condition, loads, structural analysis ---------------------------------------
       K("flow.rpm", T::kDouble, "shaft speed: centrifugal load and rotating prestress (static, modal); open_water: dimensional Delta phi only")
-          .Def(Num(flow.rpm)).Units("rpm").Min(Incl(0)).Max(Excl(kInf)),
+          .Def(Num(flow.rpm)).Units("rpm").Min(Incl(0)).Max(Incl(kMaxRpm)),
       K("flow.advance_ratios", T::kDoubleList, "advance ratios J = V_A/(n D) of the open-water sweep (open_water)")
-          .Def(NumList(flow.advance_ratios)).Units("-").Min(Excl(0)).Max(Excl(kInf)),
+          .Def(NumList(flow.advance_ratios)).Units("-").Min(Excl(0)).Max(Incl(kMaxAdvance)),
       K("flow.advance_ratio", T::kDouble, "advance ratio J = V_A/(n D) of the single-point analyses (hydroelastic)")
-          .Def(Num(flow.advance_ratio)).Units("-").Min(Excl(0)).Max(Excl(kInf)),
+          .Def(Num(flow.advance_ratio)).Units("-").Min(Excl(0)).Max(Incl(kMaxAdvance)),
       K("flow.wake_file", T::kString,
         "effective wake CSV, relative to the case file: grid (r_over_R, angle_deg, v_x, v_t, v_r) or harmonics (r_over_R, component, order, cos, sin); fractions of J n D, angle from top dead centre in the direction of rotation")
           .Note("uniform"),
       K("flow.density", T::kDouble, "fluid density rho (open_water: forces; K_T, K_Q do not depend on it)")
-          .Def(Num(flow.density)).Units("kg/m^3").Min(Excl(0)).Max(Excl(kInf)),
+          .Def(Num(flow.density)).Units("kg/m^3").Min(Incl(0.1)).Max(Incl(2000)),
       K("loads.face_pressure", T::kDouble, "uniform pressure on the face (pressure side), pushing towards the back")
-          .Def(Num(loads.face_pressure)).Units("Pa").Min(Excl(-kInf)).Max(Excl(kInf)),
+          .Def(Num(loads.face_pressure)).Units("Pa").Min(Incl(-1e8)).Max(Incl(1e8)),
       K("fem.modes", T::kInt, "number of lowest natural modes (modal, campbell)").Def(std::to_string(fem.modes))
           .Units("-").Min(Incl(1)).Max(Incl(200)),
       K("fem.spin_softening", T::kBool, "include -Omega^2 M_P (centrifugal softening) when rotating")
@@ -203,7 +240,7 @@ std::vector<KeySpec> BuildSchema() {
       K("fem.stress_stiffening", T::kBool, "include the geometric stiffness of the centrifugal prestress")
           .Def(Bool(fem.stress_stiffening)),
       K("campbell.rpm_max", T::kDouble, "highest shaft speed of the Campbell diagram")
-          .Def(Num(campbell.rpm_max)).Units("rpm").Min(Excl(0)).Max(Excl(kInf)),
+          .Def(Num(campbell.rpm_max)).Units("rpm").Min(Excl(0)).Max(Incl(kMaxRpm)),
       K("campbell.points", T::kInt, "shaft speeds from 0 to rpm_max").Def(std::to_string(campbell.points))
           .Units("-").Min(Incl(2)).Max(Incl(50)),
       K("campbell.orders", T::kInt, "highest shaft order k drawn (lines f = k n; multiples of Z are blade rate)")
@@ -251,7 +288,7 @@ std::vector<KeySpec> BuildSchema() {
       K("coupling.time_periodic_tolerance", T::kDouble, "time domain: tip-displacement change between revolutions relative to its range")
           .Def(Num(coupling.time_periodic_tolerance)).Units("-").Min(Excl(0)).Max(Incl(0.5)),
       K("unsteady.step_deg", T::kDouble, "blade-angle step; 360/(Z step) must be an integer and mesh.wake.panel_angle_deg equal to it")
-          .Def(Num(unsteady.step_deg)).Units("deg").Min(Excl(0)).Max(Incl(30)),
+          .Def(Num(unsteady.step_deg)).Units("deg").Min(Incl(0.5)).Max(Incl(30)),
       K("unsteady.min_revolutions", T::kInt, "revolutions before periodicity is checked").Def(std::to_string(unsteady.min_revolutions))
           .Units("-").Min(Incl(1)).Max(Incl(50)),
       K("unsteady.max_revolutions", T::kInt, "revolutions before the run is not_converged").Def(std::to_string(unsteady.max_revolutions))
@@ -265,8 +302,8 @@ std::vector<KeySpec> BuildSchema() {
       // --- optimisation (analysis: optimize) ----------------------------------------------------
       K("optimize.driver", T::kEnum, "optimisation algorithm (NLopt or Ipopt)").Def(opt.driver)
           .Allowed({"nlopt:LD_SLSQP", "nlopt:LD_MMA", "nlopt:LD_CCSAQ", "nlopt:LN_COBYLA", "nlopt:LN_BOBYQA", "ipopt"}),
-      K("optimize.compare_driver", T::kEnum, "second driver run from the same start; the two results are compared")
-          .Note("none").Allowed({"nlopt:LD_SLSQP", "nlopt:LD_MMA", "nlopt:LD_CCSAQ", "nlopt:LN_COBYLA", "nlopt:LN_BOBYQA", "ipopt"}),
+      K("optimize.compare_driver", T::kEnum, "second driver run from the same start; the two results are compared (none: no second run)")
+          .Def("none").Allowed({"none", "nlopt:LD_SLSQP", "nlopt:LD_MMA", "nlopt:LD_CCSAQ", "nlopt:LN_COBYLA", "nlopt:LN_BOBYQA", "ipopt"}),
       K("optimize.objective", T::kEnum, "functional minimised, normalised by its start value").Def(opt.objective)
           .Allowed({"mass", "ks_stress", "kt", "force_harmonic"}),
       K("optimize.stress", T::kEnum, "stress of the KS aggregate over the solid nodes (extrapolated from the Barlow points)").Def(opt.stress)
@@ -322,12 +359,14 @@ std::vector<KeySpec> BuildSchema() {
       K("optimize.frequencies.blade_orders", T::kDoubleList, "blade-rate orders k (k Z n: bearing forces, hull pressure)")
           .Def("[1, 2, 3, 4]").Units("-").Min(Incl(1)).Max(Incl(50)),
       K("optimize.frequencies.rpm_min", T::kDouble, "lowest shaft speed of the operating range; 0 = flow.rpm").Def("0")
-          .Units("rev/min").Min(Incl(0)),
+          .Units("rev/min").Min(Incl(0)).Max(Incl(kMaxRpm)),
       K("optimize.frequencies.rpm_max", T::kDouble, "highest shaft speed of the operating range; 0 = flow.rpm").Def("0")
-          .Units("rev/min").Min(Incl(0)),
+          .Units("rev/min").Min(Incl(0)).Max(Incl(kMaxRpm)),
       K("optimize.variables", T::kVariableList,
         "design variables: {name, quantity: chord|pitch|skew|rake|camber|thickness|youngs_modulus, index (station, -1 = all),"
-        " mode: offset|scale|linear (offset growing from 0 at the root to x at the tip), lower, upper}")
+        " mode: offset|scale|linear (offset growing from 0 at the root to x at the tip), lower, upper}; bounds: an offset"
+        " within the width of its quantity's range (rake_over_D [-1, 1]: [-2, 2]), a blade scale in [0, 10], E times"
+        " its scale in the range of material.youngs_modulus")
           .Note("required for optimize"),
       K("output.vtu", T::kBool, "write panels.vtu and solid.vtu").Def(Bool(output.vtu)),
       K("output.cp_radii", T::kDoubleList, "r/R of the chordwise Cp table cp_chordwise.csv (open_water; nearest strip)")

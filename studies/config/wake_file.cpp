@@ -1,10 +1,10 @@
 #include "studies/config/wake_file.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 #include "parametrization/core/error.hpp"
@@ -34,8 +34,10 @@ struct Row {
 
 WakeField ReadWakeFile(const std::filesystem::path& path) {
   const std::string key = "flow.wake_file";
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path, 0, 0, key, "cannot open the wake file");
+  std::string content;
+  if (const std::string problem = ReadInputFile(path, kMaxTableFileBytes, &content); !problem.empty())
+    throw ConfigError(path, 0, 0, key, "cannot open the wake file: it " + problem);
+  std::istringstream in(content);
   std::vector<std::string> header;
   int header_line = 0;
   std::vector<Row> rows;
@@ -64,14 +66,31 @@ WakeField ReadWakeFile(const std::filesystem::path& path) {
   auto number = [&](const Row& r, int c, const std::string& name) {
     if (c >= static_cast<int>(r.cells.size()) || r.cells[c].empty())
       throw ConfigError(path, r.line, 1, key, "missing value in column '" + name + "'");
+    double v = 0.0;
     try {
       std::size_t used = 0;
-      const double v = std::stod(r.cells[c], &used);
+      v = std::stod(r.cells[c], &used);
       if (used != r.cells[c].size() || !std::isfinite(v)) throw std::invalid_argument("bad");
-      return v;
+    } catch (const std::out_of_range&) {
+      v = HUGE_VAL;  // beyond the double range: refused by the range check below
     } catch (const std::exception&) {
       throw ConfigError(path, r.line, 1, key, "column '" + name + "': '" + r.cells[c] + "' is not a finite number");
     }
+    // Ranges (wake_file.hpp): r/R in [0, kMaxWakeRadius], velocity fractions and harmonic
+    // amplitudes at most kMaxWakeVelocity in magnitude; angles and orders are checked below.
+    const bool radius = name == "r_over_R";
+    const bool velocity = name == "v_x" || name == "v_t" || name == "v_r" || name == "cos" || name == "sin";
+    if ((radius && !(v >= 0 && v <= kMaxWakeRadius)) || (velocity && !(std::abs(v) <= kMaxWakeVelocity))) {
+      std::ostringstream os;
+      os << "column '" << name << "': " << r.cells[c] << " is outside the allowed range ";
+      if (radius) {
+        os << "[0, " << kMaxWakeRadius << "] (r/R)";
+      } else {
+        os << "[-" << kMaxWakeVelocity << ", " << kMaxWakeVelocity << "] (fraction of J n D)";
+      }
+      throw ConfigError(path, r.line, 1, key, os.str());
+    }
+    return v;
   };
   if (rows.empty()) throw ConfigError(path, header_line, 1, key, "the wake file has no data rows");
   try {

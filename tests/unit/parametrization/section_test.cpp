@@ -125,6 +125,18 @@ TEST(Section, OtherForms) {
       EXPECT_NEAR(arc.CamberSlope(x, fs), (arc.CamberHeight(x + 1e-6, fs) - arc.CamberHeight(x - 1e-6, fs)) / 2e-6, 1e-8);
       EXPECT_NEAR(n4.CamberSlope(x, fs), (n4.CamberHeight(x + 1e-6, fs) - n4.CamberHeight(x - 1e-6, fs)) / 2e-6, 1e-8);
     }
+  // A vanishing camber: the arc tends to the parabola 4 f x (1 - x) (sagitta expansion, relative
+  // error O(f^2)) and stays finite down to the smallest doubles (the radius R ~ 1/(8 f) would
+  // overflow R^2 for f < 1e-154). Reference: 4 f x (1 - x) and slope 4 f (1 - 2x), 1e-12 relative.
+  for (double fs : {1e-10, 1e-100, 1e-300, -1e-300, 5e-324, -5e-324})
+    for (double x : {0.0, 0.1, 0.5, 0.77, 1.0}) {
+      const double y = arc.CamberHeight(x, fs), s = arc.CamberSlope(x, fs);
+      ASSERT_TRUE(std::isfinite(y) && std::isfinite(s)) << "f = " << fs << ", x = " << x;
+      EXPECT_LE(std::abs(y), std::abs(fs)) << "f = " << fs << ", x = " << x;
+      if (std::abs(fs) < 1e-307) continue;  // subnormal camber: R itself overflows; finite is all
+      EXPECT_NEAR(y, 4 * fs * x * (1 - x), 1e-12 * std::abs(fs)) << "f = " << fs << ", x = " << x;
+      EXPECT_NEAR(s, 4 * fs * (1 - 2 * x), 1e-12 * std::abs(fs)) << "f = " << fs << ", x = " << x;
+    }
   SectionShape a8(ThicknessForm::kNaca66TmbModified, MeanlineForm::kNacaA08);
   for (double x : {0.05, 0.3, 0.5, 0.9})
     EXPECT_NEAR(a8.CamberSlope(x, 0.02), (a8.CamberHeight(x + 1e-6, 0.02) - a8.CamberHeight(x - 1e-6, 0.02)) / 2e-6, 1e-8);

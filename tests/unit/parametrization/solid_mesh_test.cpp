@@ -157,6 +157,16 @@ TEST(SolidMesh, PlateIsAllHexAndExactVolume) {
   EXPECT_EQ(sm.elements.size(), 100u);
   EXPECT_NEAR(SolidVolume(sm) / (0.1524 * 0.0508 * 0.00254), 1.0, 1e-6);
   EXPECT_EQ(CheckJacobians(sm).non_positive, 0);
+
+  // A non-finite node makes its elements invalid: det J = NaN is counted with det J <= 0 and named
+  // (a NaN compared with min/max would otherwise drop out of the report unseen).
+  SolidMesh bad = sm;
+  const int e7 = 7;
+  bad.nodes[static_cast<std::size_t>(bad.elements[e7].nodes[0])][1] = std::nan("");
+  const JacobianReport r = CheckJacobians(bad);
+  EXPECT_GE(r.non_positive, 1);
+  EXPECT_LT(r.min_det, 0.0);
+  EXPECT_TRUE(r.min_det_element == e7 || r.non_positive > 1) << r.min_det_element;
 }
 
 }  // namespace

@@ -308,11 +308,16 @@ TEST(LoadRunConfigErrors, ChordZeroInsideTheBlade) {
 }
 
 TEST(LoadRunConfigErrors, ThicknessNotBelowChord) {
-  // t0/c = 1.2 at the second station: raised by PropellerParams::Validate.
+  // t0/c = 1.2 at the second station: outside the schema range [0, 1) of distributions.thickness.
   TempDir dir;
   const std::string text =
       Replace(test::kPropellerCase, "[0.20, 0.12, 0.08, 0.05, 0.04]", "[0.20, 1.20, 0.08, 0.05, 0.04]");
-  ExpectError(LoadError(dir, text), "case.yaml", LineOf(text, "thickness:"), "distributions.thickness", "t0");
+  ExpectError(LoadError(dir, text), "case.yaml", LineOf(text, "thickness:"), "distributions.thickness[1]",
+              "value 1.20 is outside the allowed range [0, 1)");
+  // t0/D = 0.5 on a chord c/D = 0.4 (t0/c = 1.25): raised by PropellerParams::Validate.
+  const std::string over_d = Replace(Replace(text, "1.20, 0.08", "0.50, 0.08"), "    hub_ratio: 0.2",
+                                     "    hub_ratio: 0.2\n    thickness_reference: diameter");
+  ExpectError(LoadError(dir, over_d), "case.yaml", LineOf(over_d, "thickness:"), "distributions.thickness", "t0");
 }
 
 TEST(LoadRunConfigErrors, FoilThicknessNotBelowChord) {
@@ -331,7 +336,9 @@ TEST(LoadRunConfigErrors, ChordwisePanelsOdd) {
 TEST(LoadRunConfigErrors, ChordwisePanelsTooSmall) {
   TempDir dir;
   const std::string text = Replace(test::kPropellerCase, "chordwise_panels: 12", "chordwise_panels: 2");
-  ExpectError(LoadError(dir, text), "case.yaml", LineOf(text, "chordwise_panels"), "mesh.chordwise_panels", ">= 4");
+  // Reference: schema mesh.chordwise_panels "even, [4, 400]" (MeshOptions::Validate).
+  ExpectError(LoadError(dir, text), "case.yaml", LineOf(text, "chordwise_panels"), "mesh.chordwise_panels",
+              "value 2 is outside the allowed range [4, 400]");
 }
 
 TEST(LoadRunConfigErrors, ReducedIntegrationMeshNeedsTwoSpanwiseElements) {

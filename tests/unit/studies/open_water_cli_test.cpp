@@ -144,7 +144,7 @@ TEST_F(OpenWaterCli, NonPositiveAdvanceRatioIsAConfigErrorAtItsLine) {
 TEST(OpenWaterConfig, NewKeysHaveTheirDocumentedDefaults) {
   // Reference: the schema of the open_water analysis (defaults and ranges of its keys).
   EXPECT_EQ(FindKey("flow.advance_ratios")->default_value, "[0.5, 0.6, 0.7, 0.833, 0.9, 1, 1.1]");
-  EXPECT_EQ(FindKey("flow.advance_ratios")->RangeText(), "(0, inf)");
+  EXPECT_EQ(FindKey("flow.advance_ratios")->RangeText(), "(0, 5]");  // the physical range of schema.cpp (kMaxAdvance)
   EXPECT_EQ(FindKey("flow.density")->default_value, "1000");
   EXPECT_EQ(FindKey("bem.kutta")->default_value, "pressure");
   EXPECT_EQ(FindKey("bem.kutta")->RangeText(), "pressure|morino");

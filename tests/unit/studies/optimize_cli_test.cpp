@@ -258,6 +258,48 @@ TEST_F(OptimizeCli, RunWritesItsFilesAndResumeReplaysTheRecord) {
   EXPECT_EQ(Slurp(out / "summary.json"), summary_before);
 }
 
+TEST_F(OptimizeCli, ResumeDropsATornLastLineOfEachRecordBeforeAppending) {
+  // A run killed while it wrote its last record: the last line of evaluations.jsonl and of
+  // history.csv is cut in the middle (no newline). Reference: append_file.hpp and
+  // docs/conventions.md 7 — the resumed run drops each fragment, says so, recomputes that
+  // evaluation and appends whole lines: every line parses afterwards.
+  TempDir dir;
+  const fs::path c = dir.Write("case.yaml", SmallOptimizeCase());
+  const fs::path out = dir.path() / "out";
+  const int rc = Hydroflex(dir, Run(c, out));
+  ASSERT_TRUE(fs::exists(out / "summary.json")) << Slurp(dir.path() / "stderr.txt");
+  const int n = Summary(out)["optimize"]["runs"][0]["evaluations"];
+  ASSERT_GE(n, 2);
+  const std::vector<std::string> jsonl = Lines(out / "evaluations.jsonl");
+  const History h = ReadHistory(out / "history.csv");
+  ASSERT_EQ(jsonl.size(), static_cast<std::size_t>(n));
+  {
+    std::vector<std::string> cut(jsonl.begin(), jsonl.end() - 1);
+    WriteLines(out / "evaluations.jsonl", cut);
+    std::ofstream(out / "evaluations.jsonl", std::ios::app) << jsonl.back().substr(0, jsonl.back().size() / 2);
+    std::vector<std::string> lines = h.comments;
+    lines.push_back(h.header);
+    lines.insert(lines.end(), h.rows.begin(), h.rows.end() - 1);
+    WriteLines(out / "history.csv", lines);
+    std::ofstream(out / "history.csv", std::ios::app) << h.rows.back().substr(0, h.rows.back().size() / 2);
+  }
+  EXPECT_EQ(Hydroflex(dir, Run(c, out, true)), rc) << Slurp(dir.path() / "stderr.txt");
+  const std::string report = Slurp(dir.path() / "stdout.txt");
+  EXPECT_NE(report.find("dropped the incomplete last line of " + (out / "evaluations.jsonl").string()), std::string::npos) << report;
+  EXPECT_NE(report.find("dropped the incomplete last line of " + (out / "history.csv").string()), std::string::npos) << report;
+  const nlohmann::json s = Summary(out);
+  EXPECT_EQ(s["optimize"]["evaluations_replayed"], n - 1);
+  EXPECT_EQ(s["optimize"]["evaluations_computed"], 1);  // the torn record is computed again
+  const std::vector<std::string> after = Lines(out / "evaluations.jsonl");
+  ASSERT_EQ(after.size(), static_cast<std::size_t>(n));
+  for (const std::string& line : after) EXPECT_TRUE(nlohmann::json::accept(line)) << line;
+  const History ha = ReadHistory(out / "history.csv");
+  ASSERT_EQ(ha.rows.size(), static_cast<std::size_t>(n));
+  const std::size_t cells = Cells(ha.header).size();
+  for (const std::string& row : ha.rows) EXPECT_EQ(Cells(row).size() + (row.back() == ',' ? 1 : 0), cells) << row;
+  EXPECT_EQ(Slurp(out / "history.csv").back(), '\n');
+}
+
 TEST_F(OptimizeCli, ResumeOfAFolderThatDoesNotExistIsAnInputError) {
   // Reference: commands.hpp — with --resume the folder must hold a run of the same case; exit 2,
   // nothing created.

@@ -104,13 +104,21 @@ TEST(Schema, DefaultsComeFromTheParametrizationStructs) {
 }
 
 TEST(Schema, RangesPrintAsIntervals) {
-  // Reference: the documented ranges (hydroflex schema): blades [1, 12], hub_ratio (0, 0.6).
+  // Reference: the documented ranges (hydroflex schema): blades [1, 12], hub_ratio (0, 0.6),
+  // diameter [0.01, 30] m (schema.cpp rationale table).
   EXPECT_EQ(FindKey("geometry.propeller.blades")->RangeText(), "[1, 12]");
   EXPECT_EQ(FindKey("geometry.propeller.hub_ratio")->RangeText(), "(0, 0.6)");
-  EXPECT_EQ(FindKey("geometry.propeller.diameter")->RangeText(), "(0, inf)");
+  EXPECT_EQ(FindKey("geometry.propeller.diameter")->RangeText(), "[0.01, 30]");
   EXPECT_EQ(FindKey("geometry.propeller.tip_cut")->RangeText(), "(hub_ratio, 1]");
-  EXPECT_EQ(FindKey("mesh.chordwise_panels")->RangeText(), "even, >= 4");
+  EXPECT_EQ(FindKey("mesh.chordwise_panels")->RangeText(), "even, [4, 400]");
   EXPECT_EQ(FindKey("mesh.fe.element")->RangeText(), "hex20r|hex20|hex8|hex8i");
+  // One-sided ranges (docs/conventions.md 6: ">= 4", "even, >= 4").
+  KeySpec one_sided;
+  one_sided.type = KeyType::kInt;
+  one_sided.min = Bound{4, true};
+  EXPECT_EQ(one_sided.RangeText(), ">= 4");
+  one_sided.even = true;
+  EXPECT_EQ(one_sided.RangeText(), "even, >= 4");
 }
 
 TEST(Schema, EnumValuesAreThoseOfTheParametrizationParsers) {

@@ -11,6 +11,9 @@
 #include <fstream>
 #include <string>
 #include <unistd.h>
+#include <vector>
+
+#include "parametrization/core/process.hpp"
 
 namespace hf::test {
 
@@ -108,6 +111,38 @@ inline int Hydroflex(const TempDir& dir, const std::string& args) {
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
+
+/// Runs hydroflex with the arguments `args` (each one verbatim: no shell, so paths may hold quotes)
+/// with stdout and stderr to stdout.txt and stderr.txt in `dir`; returns its exit code (-1 when it
+/// did not exit normally).
+inline int HydroflexArgv(const TempDir& dir, const std::vector<std::string>& args) {
+  std::vector<std::string> argv = {"/bin/sh", "-c", "out=$1; err=$2; shift 2; exec \"$@\" > \"$out\" 2> \"$err\"", "sh",
+                                   (dir.path() / "stdout.txt").string(), (dir.path() / "stderr.txt").string(), HF_HYDROFLEX_EXE};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const ProcessResult r = RunProcess(argv, "");
+  return r.kind == ProcessResult::Kind::kExited ? r.code : -1;
+}
+
+/// Sets an environment variable for the lifetime of the object (restores the previous value).
+class ScopedEnv {
+ public:
+  ScopedEnv(std::string name, const std::string& value) : name_(std::move(name)) {
+    const char* prev = std::getenv(name_.c_str());
+    had_ = prev != nullptr;
+    if (prev) prev_ = prev;
+    ::setenv(name_.c_str(), value.c_str(), 1);
+  }
+  ~ScopedEnv() {
+    if (had_) ::setenv(name_.c_str(), prev_.c_str(), 1);
+    else ::unsetenv(name_.c_str());
+  }
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  std::string name_, prev_;
+  bool had_ = false;
+};
 
 inline std::string Slurp(const std::filesystem::path& p) {
   std::ifstream in(p);
