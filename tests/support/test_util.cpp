@@ -19,6 +19,13 @@ std::filesystem::path TestData(const std::string& name) {
   return std::filesystem::path(HF_TEST_DATA_DIR) / name;
 }
 
+std::string Slurp(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 double RelErr(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
 
 int CsvTable::Column(const std::string& name) const {

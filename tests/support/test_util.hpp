@@ -15,6 +15,9 @@ std::filesystem::path CaseFile(const std::string& name);
 /// Path of a fixture or a test-only reference in tests/data.
 std::filesystem::path TestData(const std::string& name);
 
+/// The whole content of a file (empty when it cannot be read).
+std::string Slurp(const std::filesystem::path& path);
+
 /// |a - b| / max(|b|, tiny).
 double RelErr(double a, double b);
 

@@ -3,6 +3,8 @@
 #include "parametrization/core/append_file.hpp"
 
 #include <gtest/gtest.h>
+
+#include "tests/support/test_util.hpp"
 #include <unistd.h>
 
 #include <filesystem>
@@ -14,12 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream is(p);
-  std::stringstream ss;
-  ss << is.rdbuf();
-  return ss.str();
-}
+using test::Slurp;
 
 TEST(AppendFile, TornLastLineIsDroppedAndAppendsStayWholeLines) {
   const fs::path dir = fs::temp_directory_path() / ("hf_append_" + std::to_string(::getpid()));

@@ -3,6 +3,8 @@
 #include "parametrization/core/process.hpp"
 
 #include <gtest/gtest.h>
+
+#include "tests/support/test_util.hpp"
 #include <unistd.h>
 
 #include <csignal>
@@ -15,12 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream is(p);
-  std::stringstream ss;
-  ss << is.rdbuf();
-  return ss.str();
-}
+using test::Slurp;
 
 fs::path FreshDir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("hf_process_" + name + "_" + std::to_string(::getpid()));

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/test_util.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -16,12 +18,7 @@
 namespace hf {
 namespace {
 
-std::string Slurp(const std::filesystem::path& p) {
-  std::ifstream is(p);
-  std::stringstream ss;
-  ss << is.rdbuf();
-  return ss.str();
-}
+using test::Slurp;
 
 TEST(Vtu, PanelAndSolidFilesCarryCountsTagsAndFields) {
   const PropellerSurface s(test::Dtmb4119());

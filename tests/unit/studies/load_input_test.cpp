@@ -24,20 +24,10 @@ namespace {
 
 using test::ColumnOf;
 using test::LineOf;
+using test::LoadError;
 using test::Replace;
 using test::TempDir;
 
-/// The ConfigError of loading `text` as <dir>/<name> (a test failure if there is none).
-ConfigError ErrorOf(const TempDir& dir, const std::string& text, const std::string& name = "case.yaml") {
-  const auto path = dir.Write(name, text);
-  try {
-    LoadRunConfig(path);
-  } catch (const ConfigError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no ConfigError for " << name << ":\n" << text.substr(0, 400);
-  return ConfigError(path, 0, 0, "", "no error");
-}
 
 /// The ConfigError of loading the file at `path`.
 ConfigError ErrorOfFile(const std::filesystem::path& path) {
@@ -77,7 +67,7 @@ TEST(CaseName, ShellQuotesAreRefusedWithTheAllowedSet) {
   // shell; a quote is outside the allowed set.
   TempDir dir;
   const std::string text = WithName("\"x';touch INJECTED;'\"");
-  Expect(ErrorOf(dir, text), "case.name", LineOf(text, "name:"), ColumnOf(text, "\"x'"),
+  Expect(LoadError(dir, text), "case.name", LineOf(text, "name:"), ColumnOf(text, "\"x'"),
          {"character ''' at byte 2 is not allowed", kAllowedSet, "at most 100 bytes"});
   EXPECT_FALSE(std::filesystem::exists("INJECTED"));
 }
@@ -86,29 +76,29 @@ TEST(CaseName, Latin1ByteIsNotValidUtf8) {
   // Reference: a lone 0xE9 (latin-1 e-acute) is not a UTF-8 sequence (RFC 3629).
   TempDir dir;
   const std::string text = WithName(std::string("caf\xE9"));
-  Expect(ErrorOf(dir, text), "case.name", LineOf(text, "name:"), 0, {"not valid UTF-8 (byte 0xE9 at byte 4)"});
+  Expect(LoadError(dir, text), "case.name", LineOf(text, "name:"), 0, {"not valid UTF-8 (byte 0xE9 at byte 4)"});
 }
 
 TEST(CaseName, NonAsciiLetterIsRefusedByName) {
   // Reference: the allowed set is ASCII only (documented choice in load.hpp); U+00E9 in UTF-8.
   TempDir dir;
   const std::string text = WithName("caf\xC3\xA9");
-  Expect(ErrorOf(dir, text), "case.name", LineOf(text, "name:"), 0, {"non-ASCII character U+00E9 at byte 4"});
+  Expect(LoadError(dir, text), "case.name", LineOf(text, "name:"), 0, {"non-ASCII character U+00E9 at byte 4"});
 }
 
 TEST(CaseName, NulByteFromAYamlEscapeIsAControlCharacter) {
   // Reference: YAML "\0" is U+0000, a control character.
   TempDir dir;
   const std::string text = WithName("\"ab\\0cd\"");
-  Expect(ErrorOf(dir, text), "case.name", LineOf(text, "name:"), 0, {"control character 0x00 at byte 3"});
+  Expect(LoadError(dir, text), "case.name", LineOf(text, "name:"), 0, {"control character 0x00 at byte 3"});
 }
 
 TEST(CaseName, LongerThanTheLimitIsRefused) {
   // Reference: kMaxCaseNameBytes = 100; 5000 characters, and 101 refused while 100 loads.
   TempDir dir;
   const std::string text = WithName(std::string(5000, 'a'));
-  Expect(ErrorOf(dir, text), "case.name", LineOf(text, "name:"), 0, {"has 5000 bytes, more than 100"});
-  Expect(ErrorOf(dir, WithName(std::string(101, 'a'))), "case.name", LineOf(text, "name:"), 0, {"has 101 bytes"});
+  Expect(LoadError(dir, text), "case.name", LineOf(text, "name:"), 0, {"has 5000 bytes, more than 100"});
+  Expect(LoadError(dir, WithName(std::string(101, 'a'))), "case.name", LineOf(text, "name:"), 0, {"has 101 bytes"});
   EXPECT_EQ(LoadRunConfig(dir.Write("ok.yaml", WithName(std::string(100, 'a')))).name, std::string(100, 'a'));
 }
 
@@ -132,7 +122,7 @@ TEST(CaseName, EmptyDotsSpacesAndSeparatorsAreRefused) {
   for (const auto& [name, fragment] : bad) {
     SCOPED_TRACE(name);
     const std::string text = WithName(name);
-    Expect(ErrorOf(dir, text), "case.name", LineOf(text, "name:"), 0, {fragment});
+    Expect(LoadError(dir, text), "case.name", LineOf(text, "name:"), 0, {fragment});
   }
 }
 
@@ -149,7 +139,7 @@ TEST(CaseName, BadFileStemAsksForCaseName) {
   // the user to set case.name.
   TempDir dir;
   const std::string text = Replace(test::kPropellerCase, "case:\n  name: small_prop\n", "");
-  const ConfigError e = ErrorOf(dir, text, "x';touch INJECTED;'.yaml");
+  const ConfigError e = LoadError(dir, text, "x';touch INJECTED;'.yaml");
   Expect(e, "case.name", 0, 0, {"the file name 'x';touch INJECTED;'' cannot be the default case name",
                                 "character '''", "set case.name"});
   // A valid stem is the default name.
@@ -164,7 +154,7 @@ TEST(PhysicalRanges, HugeDiameterIsOutOfRange) {
   for (const std::string v : {"1e200", "1e308", "1e400", "0.001"}) {
     SCOPED_TRACE(v);
     const std::string text = Replace(test::kPropellerCase, "diameter: 0.3", "diameter: " + v);
-    Expect(ErrorOf(dir, text), "geometry.propeller.diameter", LineOf(text, "diameter:"), ColumnOf(text, v),
+    Expect(LoadError(dir, text), "geometry.propeller.diameter", LineOf(text, "diameter:"), ColumnOf(text, v),
            {"value " + v + " is outside the allowed range [0.01, 30]"});
   }
 }
@@ -174,7 +164,7 @@ TEST(PhysicalRanges, HugeRakeEntryIsOutOfRange) {
   TempDir dir;
   const std::string text = Replace(test::kPropellerCase, "      thickness:",
                                    "      rake_over_D:  [0, 0, 1e308, 0, 0]\n      thickness:");
-  Expect(ErrorOf(dir, text), "geometry.propeller.distributions.rake_over_D[2]", LineOf(text, "rake_over_D"),
+  Expect(LoadError(dir, text), "geometry.propeller.distributions.rake_over_D[2]", LineOf(text, "rake_over_D"),
          ColumnOf(text, "1e308"), {"value 1e308 is outside the allowed range [-1, 1]"});
 }
 
@@ -187,7 +177,7 @@ TEST(PhysicalRanges, HugeYoungsModulusOnTheShippedFoilIsOutOfRange) {
   std::string text = base;
   text.replace(pos, base.find('\n', pos) - pos, "youngs_modulus: 1.0e300");
   TempDir dir;
-  Expect(ErrorOf(dir, text, "elliptic_hydrofoil.yaml"), "material.youngs_modulus", LineOf(text, "1.0e300"),
+  Expect(LoadError(dir, text, "elliptic_hydrofoil.yaml"), "material.youngs_modulus", LineOf(text, "1.0e300"),
          ColumnOf(text, "1.0e300"), {"value 1.0e300 is outside the allowed range [1e+05, 1e+12]"});
 }
 
@@ -203,7 +193,7 @@ TEST(PhysicalRanges, DistributionsFileValuesHaveTheRangesOfTheInlineLists) {
                                    "      pitch_over_D: [1.0, 1.0, 1.0, 1.0, 1.0]\n"
                                    "      thickness:    [0.20, 0.12, 0.08, 0.05, 0.04]\n",
                                    "    distributions_file: table.csv\n");
-  const ConfigError e = ErrorOf(dir, text);
+  const ConfigError e = LoadError(dir, text);
   EXPECT_EQ(e.file().filename(), "table.csv") << e.what();
   EXPECT_EQ(e.line(), 4) << e.what();  // the row of 1e308
   EXPECT_EQ(e.column(), 13) << e.what();  // "0.6,0.4,1.0," is 12 characters
@@ -226,7 +216,7 @@ TEST(PhysicalRanges, WakeFileVelocitiesAreBounded) {
     dir.Write("wake.csv", "r_over_R,component,order,cos,sin\n0.3,v_x,0,1,0\n" + row + "\n");
     std::string text = base;
     text.replace(pos, base.find('\n', pos) - pos, "wake_file: " + (dir.path() / "wake.csv").string());
-    const ConfigError e = ErrorOf(dir, text, "dtmb4119_unsteady.yaml");
+    const ConfigError e = LoadError(dir, text, "dtmb4119_unsteady.yaml");
     EXPECT_EQ(e.file().filename(), "wake.csv") << e.what();
     EXPECT_EQ(e.line(), 3) << e.what();
     EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
@@ -384,13 +374,13 @@ TEST(InputFiles, TablesThatAreNotRegularFilesOrTooLargeAreRefusedAtTheirKey) {
   for (const File& f : files) {
     SCOPED_TRACE(f.path);
     const std::string table = Replace(test::kPropellerCase, inline_table, "    distributions_file: " + f.path + "\n");
-    Expect(ErrorOf(dir, table), "geometry.propeller.distributions_file", LineOf(table, "distributions_file"),
+    Expect(LoadError(dir, table), "geometry.propeller.distributions_file", LineOf(table, "distributions_file"),
            ColumnOf(table, f.path), {"cannot open '" + f.path + "': " + f.fragment});
     const std::string wake = test::kPropellerCase + "flow:\n  wake_file: " + f.path + "\n";
-    Expect(ErrorOf(dir, wake), "flow.wake_file", LineOf(wake, "wake_file"), ColumnOf(wake, f.path),
+    Expect(LoadError(dir, wake), "flow.wake_file", LineOf(wake, "wake_file"), ColumnOf(wake, f.path),
            {"cannot open the wake file '" + f.path + "': " + f.fragment});
     const std::string ref = test::kPropellerCase + "output:\n  reference_csv: " + f.path + "\n";
-    Expect(ErrorOf(dir, ref), "output.reference_csv", LineOf(ref, "reference_csv"), ColumnOf(ref, f.path),
+    Expect(LoadError(dir, ref), "output.reference_csv", LineOf(ref, "reference_csv"), ColumnOf(ref, f.path),
            {"cannot open '" + f.path + "': " + f.fragment});
   }
 }
@@ -414,7 +404,7 @@ TEST(YamlInput, SecondDocumentIsRefusedAtItsMarker) {
   // Reference: StructureCheck: a case file holds one YAML document; the error names the '---'.
   TempDir dir;
   const std::string text = test::kPropellerCase + "---\ngeometry: {kind: foil}\n";
-  Expect(ErrorOf(dir, text), "", LineOf(text, "---"), 1, {"a second YAML document starts here ('---')"});
+  Expect(LoadError(dir, text), "", LineOf(text, "---"), 1, {"a second YAML document starts here ('---')"});
   // A leading '---' and a trailing empty document are not a second document.
   EXPECT_NO_THROW(LoadRunConfig(dir.Write("ok.yaml", "---\n" + test::kPropellerCase + "---\n")));
 }
@@ -425,10 +415,10 @@ TEST(YamlInput, TagsAreRefused) {
   for (const std::string tag : {"!foo", "!!str"}) {
     SCOPED_TRACE(tag);
     const std::string text = Replace(test::kPropellerCase, "blades: 3", "blades: " + tag + " 3");
-    Expect(ErrorOf(dir, text), "", LineOf(text, tag), ColumnOf(text, tag), {"YAML tag '", "is not supported"});
+    Expect(LoadError(dir, text), "", LineOf(text, tag), ColumnOf(text, tag), {"YAML tag '", "is not supported"});
   }
   const std::string map_tag = Replace(test::kPropellerCase, "mesh:\n", "mesh: !foo\n");
-  Expect(ErrorOf(dir, map_tag), "", LineOf(map_tag, "!foo"), ColumnOf(map_tag, "!foo"),
+  Expect(LoadError(dir, map_tag), "", LineOf(map_tag, "!foo"), ColumnOf(map_tag, "!foo"),
          {"YAML tag '!foo' is not supported"});
 }
 
@@ -436,7 +426,7 @@ TEST(YamlInput, MissingValueIsLocatedOnItsOwnLine) {
   // Reference: Fail reports a missing value at its key (yaml-cpp marks it at the next token).
   TempDir dir;
   const std::string text = Replace(test::kPropellerCase, "diameter: 0.3", "diameter:");
-  Expect(ErrorOf(dir, text), "geometry.propeller.diameter", LineOf(text, "diameter:"), ColumnOf(text, "diameter:"),
+  Expect(LoadError(dir, text), "geometry.propeller.diameter", LineOf(text, "diameter:"), ColumnOf(text, "diameter:"),
          {"expected a number, got no value"});
 }
 
@@ -446,14 +436,14 @@ TEST(YamlInput, DeepNestingIsRefusedWithItsPosition) {
   TempDir dir;
   const std::string flow = "case:\n  name: " + std::string(20000, '[') + std::string(20000, ']') + "\n";
   // The root mapping and 'case' are levels 1 and 2, so the 63rd '[' (column 9 + 62) is level 65.
-  Expect(ErrorOf(dir, flow), "", 2, 9 + 62, {"nested more than 64 levels deep here"});
+  Expect(LoadError(dir, flow), "", 2, 9 + 62, {"nested more than 64 levels deep here"});
   std::string block;
   for (int i = 0; i < 20000; ++i) block += "- ";
   block += "x\n";
-  Expect(ErrorOf(dir, block), "", 1, 1 + 2 * 64, {"nested more than 64 levels deep here"});
+  Expect(LoadError(dir, block), "", 1, 1 + 2 * 64, {"nested more than 64 levels deep here"});
   // 64 levels pass the structure check (and then fail on the schema).
   const std::string ok = "geometry: {kind: propeller, propeller: {blades: " + std::string(61, '[') + std::string(61, ']') + "}}\n";
-  Expect(ErrorOf(dir, ok), "geometry.propeller.blades", 1, 0, {"expected an integer, got a list"});
+  Expect(LoadError(dir, ok), "geometry.propeller.blades", 1, 0, {"expected an integer, got a list"});
 }
 
 TEST(YamlInput, HugeIntegerIsOutOfRangeNotAFraction) {
@@ -462,14 +452,14 @@ TEST(YamlInput, HugeIntegerIsOutOfRangeNotAFraction) {
   for (const std::string v : {"99999999999999999999", "-99999999999999999999", "9999999999"}) {
     SCOPED_TRACE(v);
     const std::string text = Replace(test::kPropellerCase, "blades: 3", "blades: " + v);
-    const ConfigError e = ErrorOf(dir, text);
+    const ConfigError e = LoadError(dir, text);
     Expect(e, "geometry.propeller.blades", LineOf(text, "blades:"), ColumnOf(text, v),
            {"value " + v + " is outside the allowed range [1, 12]"});
     EXPECT_EQ(std::string(e.what()).find("whole number"), std::string::npos) << e.what();
   }
   // A fraction is still called one.
   const std::string frac = Replace(test::kPropellerCase, "blades: 3", "blades: 3.5");
-  Expect(ErrorOf(dir, frac), "geometry.propeller.blades", LineOf(frac, "blades:"), 0, {"(not a whole number)"});
+  Expect(LoadError(dir, frac), "geometry.propeller.blades", LineOf(frac, "blades:"), 0, {"(not a whole number)"});
 }
 
 TEST(YamlInput, CompareDriverNoneIsTheDocumentedDefault) {

@@ -19,17 +19,7 @@ using test::LineOf;
 using test::Replace;
 using test::TempDir;
 
-/// Loads `text` from a temporary case.yaml and returns the ConfigError (fails if none is thrown).
-ConfigError LoadError(const TempDir& dir, const std::string& text, const std::string& name = "case.yaml") {
-  const auto path = dir.Write(name, text);
-  try {
-    LoadRunConfig(path);
-  } catch (const ConfigError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no ConfigError for:\n" << text;
-  return ConfigError(path, 0, 0, "", "no error");
-}
+using test::LoadError;
 
 /// The checks every error message must pass: file name, line, key, and a message fragment.
 void ExpectError(const ConfigError& e, const std::string& file_name, int line, const std::string& key_fragment,

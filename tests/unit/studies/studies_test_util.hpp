@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "parametrization/core/process.hpp"
+#include "studies/config/load.hpp"
+#include "tests/support/test_util.hpp"
 
 namespace hf::test {
 
@@ -144,11 +146,16 @@ class ScopedEnv {
   bool had_ = false;
 };
 
-inline std::string Slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+/// The ConfigError of loading `text` from <dir>/<name> (a test failure if none is thrown).
+inline ConfigError LoadError(const TempDir& dir, const std::string& text, const std::string& name = "case.yaml") {
+  const auto path = dir.Write(name, text);
+  try {
+    LoadRunConfig(path);
+  } catch (const ConfigError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no ConfigError for " << name << ":\n" << text.substr(0, 400);
+  return ConfigError(path, 0, 0, "", "no error");
 }
 
 }  // namespace hf::test
