@@ -6,7 +6,7 @@ file(GLOB hf_config_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/config
 add_library(hf_config ${hf_config_sources})
 add_library(hf::config ALIAS hf_config)
 target_include_directories(hf_config PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-target_link_libraries(hf_config PUBLIC hf_param hf_bem yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(hf_config PUBLIC hf_core hf_param yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_features(hf_config PUBLIC cxx_std_20)
 hf_set_warnings(hf_config)
 # Lets studies_tests run the executable (exit codes, nothing written on error).

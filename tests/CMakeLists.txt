@@ -5,7 +5,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(hf_test_support STATIC support/test_util.cpp support/blade_fixtures.cpp)
+add_library(hf_test_support STATIC support/test_util.cpp support/blade_fixtures.cpp support/box_mesh.cpp
+            support/body_meshes.cpp support/calculix_writer.cpp support/design_vector.cpp)
 target_link_libraries(hf_test_support PUBLIC hf_param GTest::gtest)
 target_include_directories(hf_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(hf_test_support PUBLIC
@@ -63,7 +64,14 @@ add_test(NAME repo.self_contained
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/repo/check_self_contained.py ${PROJECT_SOURCE_DIR})
 add_test(NAME repo.guard_finds_planted_references
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/repo/check_self_contained.py --self-test)
-set_tests_properties(repo.self_contained repo.guard_finds_planted_references PROPERTIES LABELS unit)
+# The module graph of docs/architecture.md: includes point down the layers, no folder pair includes
+# each other, the optimiser reaches the solvers through solver/coupling, no source file over 600 lines.
+add_test(NAME repo.layers
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/repo/check_layers.py ${PROJECT_SOURCE_DIR})
+add_test(NAME repo.layers_check_finds_planted_violations
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/repo/check_layers.py --self-test)
+set_tests_properties(repo.self_contained repo.guard_finds_planted_references repo.layers
+                     repo.layers_check_finds_planted_violations PROPERTIES LABELS unit)
 
 # Mutation fuzzer of the case loader and mesher (tests/fuzz/fuzz_cases.py): a short deterministic
 # run of mutants of the shipped cases through `hydroflex check` (and some through `run` as

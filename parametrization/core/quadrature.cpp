@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "parametrization/core/error.hpp"
-#include "parametrization/geometry/types.hpp"
+#include "parametrization/core/types.hpp"
 
 namespace hf {
 

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "parametrization/core/error.hpp"
-#include "parametrization/meshing/shape_functions.hpp"
+#include "parametrization/core/shape_functions.hpp"
 
 namespace hf {
 

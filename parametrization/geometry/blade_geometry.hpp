@@ -29,7 +29,7 @@
 
 #include "parametrization/geometry/radial_distribution.hpp"
 #include "parametrization/geometry/section.hpp"
-#include "parametrization/geometry/types.hpp"
+#include "parametrization/core/types.hpp"
 
 namespace hf {
 

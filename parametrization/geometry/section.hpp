@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "parametrization/geometry/interpolation.hpp"
-#include "parametrization/geometry/types.hpp"
+#include "parametrization/core/types.hpp"
 
 namespace hf {
 

@@ -16,7 +16,7 @@
 
 #include <vector>
 
-#include "parametrization/geometry/types.hpp"
+#include "parametrization/core/types.hpp"
 #include "parametrization/meshing/panel_mesh.hpp"
 
 namespace hf {

@@ -2,7 +2,7 @@
 #include <limits>
 
 #include "parametrization/core/error.hpp"
-#include "parametrization/meshing/shape_functions.hpp"
+#include "parametrization/core/shape_functions.hpp"
 #include "parametrization/meshing/solid_mesh.hpp"
 
 namespace hf {

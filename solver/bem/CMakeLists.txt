@@ -2,19 +2,18 @@
 # closed-body solver, steady and unsteady key-blade solvers (docs/theory.md sections 1-3; Young
 # 2007 eqs. 1, 8, 11, 13-16, 20-21, 25-26).
 add_library(hf_bem
-  body_meshes.cpp
   closed_body.cpp
   influence.cpp
   kernels.cpp
   propeller_influence.cpp
+  shaft_speed.cpp
   steady_solver.cpp
   surface_velocity.cpp
   unsteady_solver.cpp
   velocity_influence.cpp
-  wake_field.cpp
 )
 add_library(hf::bem ALIAS hf_bem)
-target_link_libraries(hf_bem PUBLIC hf_param Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_link_libraries(hf_bem PUBLIC hf_core hf_param Eigen3::Eigen OpenMP::OpenMP_CXX)
 hf_set_warnings(hf_bem)
 # The influence loops call sqrt/log/atan2 only on valid arguments; without errno they vectorise
 # (the far-field loop of propeller_influence.cpp: "statement clobbers memory: sqrt" otherwise).

@@ -38,7 +38,7 @@
 #include <array>
 #include <limits>
 
-#include "parametrization/geometry/types.hpp"
+#include "parametrization/core/types.hpp"
 
 namespace hf {
 

@@ -47,7 +47,7 @@
 #include "parametrization/meshing/panel_mesh.hpp"
 #include "solver/bem/propeller_influence.hpp"
 #include "solver/bem/steady_solver.hpp"
-#include "solver/bem/wake_field.hpp"
+#include "parametrization/flow/wake_field.hpp"
 
 namespace hf {
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "parametrization/core/error.hpp"
+#include "parametrization/core/timing.hpp"
 #include "solver/bem/eigen_threads.hpp"
 #include "solver/bem/surface_velocity.hpp"
 #include "solver/bem/velocity_influence.hpp"
@@ -15,10 +16,6 @@
 namespace hf {
 
 namespace {
-
-double Seconds(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 /// Per structural node: the elastic panels it carries and the weight of the node in the panel's
 /// corner average (1/4 per corner slot; a repeated corner 1/2).

@@ -6,7 +6,7 @@
 #include <complex>
 #include <sstream>
 
-#include "parametrization/geometry/types.hpp"
+#include "parametrization/core/types.hpp"
 #include "solver/fem/hht.hpp"
 #include "solver/fem/modal.hpp"
 #include "solver/fem/stress.hpp"

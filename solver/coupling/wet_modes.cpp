@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "parametrization/core/error.hpp"
-#include "parametrization/geometry/types.hpp"
+#include "parametrization/core/types.hpp"
 
 namespace hf {
 

@@ -2,7 +2,6 @@
 # structure of Young 2007, eq. 10 and sect. 2.4, 2.8 (docs/theory.md 5, 6, 8).
 add_library(hf_fem
   assembler.cpp
-  box_mesh.cpp
   cholmod_llt.cpp
   element.cpp
   hht.cpp
@@ -13,5 +12,5 @@ add_library(hf_fem
   stress.cpp
 )
 add_library(hf::fem ALIAS hf_fem)
-target_link_libraries(hf_fem PUBLIC hf_param CHOLMOD::CHOLMOD Spectra::Spectra OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})
+target_link_libraries(hf_fem PUBLIC hf_core hf_param CHOLMOD::CHOLMOD Spectra::Spectra OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})
 hf_set_warnings(hf_fem)

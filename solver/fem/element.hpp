@@ -4,7 +4,7 @@
 /// and stresses. The kernels know nothing of global DOFs (assembler.hpp does) nor of the material
 /// law (material.hpp).
 ///
-/// Conventions: natural coordinates and node order as in parametrization/meshing/shape_functions.hpp
+/// Conventions: natural coordinates and node order as in parametrization/core/shape_functions.hpp
 /// (ABAQUS/CalculiX); element DOFs are node-major, [u1x u1y u1z u2x ...]; X holds the reference node
 /// coordinates, one row per node [m]; Voigt order [xx yy zz xy yz zx] with engineering shear strains.
 #pragma once
@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "parametrization/meshing/mesh_options.hpp"
-#include "parametrization/meshing/shape_functions.hpp"
+#include "parametrization/core/shape_functions.hpp"
 #include "parametrization/meshing/solid_mesh.hpp"
 #include "solver/fem/material.hpp"
 

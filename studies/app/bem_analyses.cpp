@@ -13,8 +13,10 @@
 #include "hf/config.hpp"
 #include "parametrization/core/atomic_file.hpp"
 #include "parametrization/core/finite_output.hpp"
+#include "parametrization/core/format.hpp"
 #include "parametrization/meshing/vtu_writer.hpp"
 #include "solver/bem/propeller_influence.hpp"
+#include "solver/bem/shaft_speed.hpp"
 #include "solver/bem/steady_solver.hpp"
 #include "studies/config/schema.hpp"
 
@@ -24,12 +26,6 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 constexpr double kDesignJ = 0.833;  ///< DTMB 4119 design advance ratio: the J of the field outputs
-
-std::string Fmt(double v, int digits = 6) {
-  std::ostringstream os;
-  os << std::setprecision(digits) << v;
-  return os.str();
-}
 
 /// A finite value as JSON, else null.
 Json Value(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
@@ -187,9 +183,9 @@ Status OpenWaterAnalysis(AnalysisContext& ctx) {
     for (std::size_t i = 0; i < js.size(); ++i) {
       const OpenWaterPoint& p = points[i];
       if (!HasValues(p) || p.flow.delta_phi.size() != layout.strips()) continue;
-      // The solver runs at n = 10 rev/s; Delta phi scales with n at fixed J.
+      const Eigen::VectorXd dphi_nd2 = CirculationOverND2(p.flow, diameter);  // Delta phi ~ n at fixed J
       for (int m = 0; m < layout.strips(); ++m) {
-        const double nd2 = p.flow.delta_phi[m] / (10.0 * diameter * diameter);
+        const double nd2 = dphi_nd2[m];
         const double g = nd2 / (kPi * js[i]);
         os << FormatNumber(js[i]) << ',' << m << ',' << Fmt(strip_r[static_cast<std::size_t>(m)], 8) << ','
            << Cell(nd2 * n_rps * diameter * diameter) << ',' << Cell(nd2) << ',' << Cell(g) << '\n';

@@ -9,8 +9,7 @@
 #include "parametrization/core/atomic_file.hpp"
 #include "parametrization/core/finite_output.hpp"
 #include "parametrization/meshing/vtu_writer.hpp"
-#include "solver/coupling/propeller_hydroelastic.hpp"
-#include "solver/coupling/propeller_time_domain.hpp"
+#include "solver/coupling/propeller_evaluation.hpp"
 #include "studies/app/solver_options.hpp"
 #include "studies/app/plots.hpp"
 #include "studies/config/schema.hpp"
@@ -26,24 +25,27 @@ Json Coefficients(const OpenWaterPoint& p) {
           {"kutta_iterations", p.flow.kutta_iterations}, {"kutta_residual", p.flow.kutta_residual}};
 }
 
-PropellerHydroelasticOptions Options(const RunConfig& c, const ModalOptions& modal) {
-  PropellerHydroelasticOptions o;
+/// The steady hydroelastic chain of the case: rigid BEM, matrices, static response, the
+/// deformed-blade iteration (coupling.deformed_iteration), dry, wet and consistent-wet modes.
+PropellerEvaluationOptions Options(const RunConfig& c, const ModalOptions& modal) {
+  PropellerEvaluationOptions o;
+  o.stages.deformed_iteration = c.coupling.deformed_iteration;
+  o.stages.dry_modes = true;
+  o.stages.wet_modes = true;
+  o.stages.consistent_basis = c.coupling.consistent_basis;
+  o.measure_pitch = true;
   o.advance_ratio = c.flow.advance_ratio;
   o.rpm = c.flow.rpm;
   o.diameter = c.propeller->diameter;
   o.bem = SteadyBemOptions(c);
   o.repanel_wake = c.bem.repanel_wake;
-  o.hydro.wake = c.coupling.elastic_wake == "morino_kutta" ? ElasticWake::kMorinoKutta : ElasticWake::kFrozen;
-  o.hydro.damping = c.coupling.damping;
-  o.hydro.velocity = c.coupling.damping_velocity == "inflow" ? DampingVelocity::kInflow : DampingVelocity::kTotal;
+  o.hydro = HydroOptions(c);
   o.spin_softening = c.fem.spin_softening;
   o.stress_stiffening = c.fem.stress_stiffening;
   o.modal = modal;
-  o.consistent_basis = c.coupling.consistent_basis;
-  o.deformed_iteration = c.coupling.deformed_iteration;
-  o.kt_tolerance = c.coupling.kt_tolerance;
-  o.relaxation = c.coupling.relaxation;
-  o.max_iterations = c.coupling.max_iterations;
+  o.iteration.kt_tolerance = c.coupling.kt_tolerance;
+  o.iteration.relaxation = c.coupling.relaxation;
+  o.iteration.max_iterations = c.coupling.max_iterations;
   o.consistent_load_transfer = c.coupling.load_transfer == "consistent";
   return o;
 }
@@ -54,27 +56,34 @@ const char* const kCoefficients[6] = {"K_Fx", "K_Fy", "K_Fz", "K_Mx", "K_My", "K
 /// coefficients, tip displacement and stress histories, their harmonics; CSV, summary, PNG.
 Status TimeDomainPart(AnalysisContext& ctx, const IsotropicMaterial& material) {
   const RunConfig& c = ctx.config;
-  PropellerTimeDomainOptions o;
+  // Loads from the unsteady BEM on the mesher's wake (no re-panelling); damping convected by the
+  // steady flow at the disc-mean inflow; the mean load prestresses.
+  PropellerEvaluationOptions o;
+  o.stages.time_domain = true;
   o.advance_ratio = c.flow.advance_ratio;
   o.rpm = c.flow.rpm;
   o.diameter = c.propeller->diameter;
   o.hub_ratio = c.propeller->hub_ratio;
   o.unsteady = UnsteadyBemOptions(c);
-  o.hydro.wake = c.coupling.elastic_wake == "morino_kutta" ? ElasticWake::kMorinoKutta : ElasticWake::kFrozen;
-  o.hydro.damping = c.coupling.damping;
-  o.hydro.velocity = c.coupling.damping_velocity == "inflow" ? DampingVelocity::kInflow : DampingVelocity::kTotal;
+  o.bem = o.unsteady.bem;
+  o.repanel_wake = false;
+  o.steady_in_mean_wake = true;
+  o.accept_unconverged_bem = true;
+  o.wake = c.flow.wake.get();
+  o.hydro = HydroOptions(c);
   o.time.alpha = c.coupling.hht_alpha;
   o.time.max_revolutions = c.coupling.time_max_revolutions;
   o.time.periodic_tolerance = c.coupling.time_periodic_tolerance;
   o.spin_softening = c.fem.spin_softening;
   o.stress_stiffening = c.fem.stress_stiffening;
-  const PropellerTimeDomainResult r = RunPropellerTimeDomain(ctx.meshes.panels, ctx.meshes.solid, material, *c.flow.wake, o);
+  o.modal.num_modes = 3;
+  const PropellerEvaluation r = EvaluatePropeller(ctx.meshes.panels, ctx.meshes.solid, material, o);
   if (!r.status.ok() && r.status.code != StatusCode::kNotConverged) return r.status;
-  const int n = r.bem.steps_per_revolution, kmax = std::min(c.unsteady.harmonics, n / 2 - 1);
+  const int n = r.unsteady.steps_per_revolution, kmax = std::min(c.unsteady.harmonics, n / 2 - 1);
   Json td;
   td["wake"] = c.flow.wake_file.empty() ? std::string("uniform") : c.flow.wake_file.string();
   td["step_deg"] = c.unsteady.step_deg;
-  td["bem_revolutions"] = r.bem.revolutions;
+  td["bem_revolutions"] = r.unsteady.revolutions;
   td["structure_revolutions"] = r.response.revolutions;
   td["periodic_change"] = r.response.periodic_change;
   td["status"] = std::string(StatusName(r.status.code));
@@ -91,8 +100,8 @@ Status TimeDomainPart(AnalysisContext& ctx, const IsotropicMaterial& material) {
   std::array<Eigen::VectorXd, 6> hr, he;
   std::array<Eigen::VectorXd, 3> hu;
   for (int q = 0; q < 6; ++q) {
-    hr[q] = HarmonicAmplitudes(r.rigid.col(q), kmax);
-    he[q] = HarmonicAmplitudes(r.elastic.col(q), kmax);
+    hr[q] = HarmonicAmplitudes(r.rigid_coefficients.col(q), kmax);
+    he[q] = HarmonicAmplitudes(r.elastic_coefficients.col(q), kmax);
     td["harmonics"]["rigid"][kCoefficients[q]] = std::vector<double>(hr[q].data(), hr[q].data() + hr[q].size());
     td["harmonics"]["elastic"][kCoefficients[q]] = std::vector<double>(he[q].data(), he[q].data() + he[q].size());
   }
@@ -113,26 +122,26 @@ Status TimeDomainPart(AnalysisContext& ctx, const IsotropicMaterial& material) {
       << ", one revolution of the periodic state; angle = key blade from top dead centre in the direction of rotation\n"
       << "angle_deg,tip_u_m,tip_v_m,tip_w_m,max_principal_pa,max_von_mises_pa,KT_rigid,KT_elastic,KQ_rigid,KQ_elastic\n";
   for (int s = 0; s < n; ++s) {
-    csv << FormatNumber(r.bem.angle_deg[s]);
+    csv << FormatNumber(r.unsteady.angle_deg[s]);
     for (int d = 0; d < 3; ++d) csv << ',' << FormatNumber(r.response.tip_displacement(s, d));
     csv << ',' << FormatNumber(r.response.max_principal.size() ? r.response.max_principal[s] : 0.0) << ','
         << FormatNumber(r.response.max_von_mises.size() ? r.response.max_von_mises[s] : 0.0) << ','
-        << FormatNumber(-r.rigid(s, 0)) << ',' << FormatNumber(-r.elastic(s, 0)) << ',' << FormatNumber(r.rigid(s, 3)) << ','
-        << FormatNumber(r.elastic(s, 3)) << "\n";
+        << FormatNumber(-r.rigid_coefficients(s, 0)) << ',' << FormatNumber(-r.elastic_coefficients(s, 0)) << ',' << FormatNumber(r.rigid_coefficients(s, 3)) << ','
+        << FormatNumber(r.elastic_coefficients(s, 3)) << "\n";
   }
   if (r.response.max_principal.size())
     td["max_principal_pa"] = {{"min", r.response.max_principal.minCoeff()}, {"max", r.response.max_principal.maxCoeff()}};
-  td["seconds"] = {{"bem", r.seconds_bem}, {"structure", r.seconds_structure}, {"harmonic_start", r.response.seconds_start},
+  td["seconds"] = {{"bem", r.timings.unsteady + r.timings.bem}, {"structure", r.timings.hydro_matrices + r.timings.structure + r.timings.modes + r.timings.time_domain}, {"harmonic_start", r.response.seconds_start},
                    {"stress_recovery", r.response.seconds_stress}, {"start_harmonics", r.response.start_harmonics}};
   ctx.summary["time_domain"] = td;
   WriteCsvAtomically(ctx.out_dir / "time_domain.csv", csv.str());
   WriteCsvAtomically(ctx.out_dir / "time_domain_harmonics.csv", hcsv.str());
-  RunPlotScript("time_domain.py", {ctx.out_dir.string(), "--blades", std::to_string(r.bem.blades), "--title=" + c.name}, ctx.out_dir,
+  RunPlotScript("time_domain.py", {ctx.out_dir.string(), "--blades", std::to_string(r.unsteady.blades), "--title=" + c.name}, ctx.out_dir,
                 "time_domain.png", ctx.out);
-  ctx.out << "  time domain : " << r.bem.revolutions << " BEM and " << r.response.revolutions << " structural revolutions ("
+  ctx.out << "  time domain : " << r.unsteady.revolutions << " BEM and " << r.response.revolutions << " structural revolutions ("
           << StatusName(r.status.code) << "), wet f1 " << Fmt(r.wet.frequencies_hz[0], 5) << " Hz = "
-          << Fmt(r.wet.frequencies_hz[0] / (c.flow.rpm / 60.0), 4) << " shaft orders; BEM " << Fmt(r.seconds_bem, 3)
-          << " s, structure " << Fmt(r.seconds_structure, 3) << " s\n"
+          << Fmt(r.wet.frequencies_hz[0] / (c.flow.rpm / 60.0), 4) << " shaft orders; BEM " << Fmt(r.timings.unsteady + r.timings.bem, 3)
+          << " s, structure " << Fmt(r.timings.hydro_matrices + r.timings.structure + r.timings.modes + r.timings.time_domain, 3) << " s\n"
           << "                K_T harmonics rigid / elastic:";
   for (int k = 1; k <= std::min(kmax, 6); ++k) ctx.out << "  " << k << ": " << Fmt(hr[0][k], 3) << " / " << Fmt(he[0][k], 3);
   ctx.out << "\n";
@@ -148,8 +157,8 @@ Status HydroelasticAnalysis(AnalysisContext& ctx) {
   const auto t_start = std::chrono::steady_clock::now();
   const StructuralModel model(ctx, false);
   if (!model.status.ok()) return model.status;
-  const PropellerHydroelasticOptions o = Options(c, model.Modes(c));
-  const PropellerHydroelasticResult r = RunPropellerHydroelastic(ctx.meshes.panels, ctx.meshes.solid, model.material, o);
+  const PropellerEvaluationOptions o = Options(c, model.Modes(c));
+  const PropellerEvaluation r = EvaluatePropeller(ctx.meshes.panels, ctx.meshes.solid, model.material, o);
   const bool usable = r.status.ok() || r.status.code == StatusCode::kNotConverged;
   if (!usable) return r.status;
   Json& s = ctx.summary;
@@ -192,10 +201,10 @@ Status HydroelasticAnalysis(AnalysisContext& ctx) {
 
   // Modes.
   VtuFields fields;
-  ReportModes(ctx, *model.as, c.flow.rpm, r.dry, &r.wet, o.consistent_basis > 0 ? &r.wet_consistent : nullptr, &fields);
-  s["added_mass"] = AddedMassJson(c, r.hydro, r.lumped, r.seconds_coupling);
-  s["timings_s"] = {{"bem", r.seconds_bem}, {"coupling_matrices", r.seconds_coupling}, {"static", r.seconds_static},
-                    {"modes", r.seconds_modal}, {"total", Seconds(t_start)}};
+  ReportModes(ctx, *model.as, c.flow.rpm, r.dry, &r.wet, o.stages.consistent_basis > 0 ? &r.wet_consistent : nullptr, &fields);
+  s["added_mass"] = AddedMassJson(c, r.hydro, r.lumped, r.timings.hydro_matrices);
+  s["timings_s"] = {{"bem", r.timings.bem}, {"coupling_matrices", r.timings.hydro_matrices}, {"static", r.timings.structure},
+                    {"modes", r.timings.modes}, {"total", Seconds(t_start)}};
 
   if (c.output.vtu) {
     fields["displacement"] = {3, ss.displacement};
@@ -227,8 +236,8 @@ Status HydroelasticAnalysis(AnalysisContext& ctx) {
           << " Pa, max displacement " << Fmt(ss.max_displacement) << " m\n"
           << "                added mass (x, y, z) " << Fmt(r.lumped.added_mass.total[0]) << ", "
           << Fmt(r.lumped.added_mass.total[1]) << ", " << Fmt(r.lumped.added_mass.total[2]) << " kg; times: BEM "
-          << Fmt(r.seconds_bem, 3) << " s, coupling " << Fmt(r.seconds_coupling, 3) << " s, static " << Fmt(r.seconds_static, 3)
-          << " s, modes " << Fmt(r.seconds_modal, 3) << " s\n";
+          << Fmt(r.timings.bem, 3) << " s, coupling " << Fmt(r.timings.hydro_matrices, 3) << " s, static "
+          << Fmt(r.timings.structure, 3) << " s, modes " << Fmt(r.timings.modes, 3) << " s\n";
   if (c.coupling.time_domain) {
     const Status td = TimeDomainPart(ctx, model.material);
     if (!td.ok()) return td;

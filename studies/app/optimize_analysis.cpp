@@ -12,9 +12,9 @@
 #include <sstream>
 
 #include "hf/config.hpp"
-#include "optimizer/optimize.hpp"
-#include "optimizer/propeller_problem.hpp"
-#include "optimizer/replay_problem.hpp"
+#include "optimizer/core/optimize.hpp"
+#include "optimizer/propeller/propeller_problem.hpp"
+#include "optimizer/core/replay_problem.hpp"
 #include "parametrization/core/append_file.hpp"
 #include "parametrization/core/atomic_file.hpp"
 #include "parametrization/core/finite_output.hpp"

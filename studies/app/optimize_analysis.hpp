@@ -2,7 +2,7 @@
 /// \brief `analysis: optimize`: the YAML-defined design optimisation of a propeller blade.
 ///
 /// The case's optimize.* keys define the design variables, the objective, the constraints and the
-/// driver (optimizer/propeller_problem.hpp). A run leaves, besides config.resolved.yaml and
+/// driver (optimizer/propeller/propeller_problem.hpp). A run leaves, besides config.resolved.yaml and
 /// summary.json (docs/conventions.md 7.7):
 ///   history.csv         one row per evaluation as it happens (x, f, max violation, gradient norm,
 ///                       K_T, mass, KS, tracked frequencies, wall time);

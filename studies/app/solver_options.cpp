@@ -22,4 +22,12 @@ UnsteadyOptions UnsteadyBemOptions(const RunConfig& c) {
   return o;
 }
 
+LiftingHydroOptions HydroOptions(const RunConfig& c) {
+  LiftingHydroOptions o;
+  o.wake = c.coupling.elastic_wake == "morino_kutta" ? ElasticWake::kMorinoKutta : ElasticWake::kFrozen;
+  o.damping = c.coupling.damping;
+  o.velocity = c.coupling.damping_velocity == "inflow" ? DampingVelocity::kInflow : DampingVelocity::kTotal;
+  return o;
+}
+
 }  // namespace hf

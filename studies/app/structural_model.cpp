@@ -8,7 +8,7 @@
 #include "parametrization/core/atomic_file.hpp"
 #include "parametrization/core/finite_output.hpp"
 #include "parametrization/core/error.hpp"
-#include "solver/coupling/propeller_hydroelastic.hpp"
+#include "solver/coupling/added_mass.hpp"
 #include "solver/fem/stress.hpp"
 
 namespace hf {
@@ -51,18 +51,6 @@ void BladeAxes(const CaseMeshes& m, Eigen::Vector3d& span, Eigen::Vector3d& thic
   for (const Panel& p : m.panels.panels)
     if (p.kind == PanelKind::kBlade && p.blade == 0 && p.side == PanelSide::kBack) n += p.area * p.normal;
   thickness = n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitZ();
-}
-
-std::string Fmt(double v, int digits) {
-  std::ostringstream os;
-  os << std::setprecision(digits) << v;
-  return os.str();
-}
-
-std::string Signed(double v, int digits) { return (v >= 0 ? "+" : "") + Fmt(v, digits); }
-
-double Seconds(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 Json AddedMassJson(const RunConfig& c, const HydroelasticMatrices& h, const LumpedHydro& lh, double seconds) {

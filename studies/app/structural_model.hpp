@@ -9,7 +9,9 @@
 #include <memory>
 #include <string>
 
+#include "parametrization/core/format.hpp"
 #include "parametrization/core/status.hpp"
+#include "parametrization/core/timing.hpp"
 #include "parametrization/meshing/vtu_writer.hpp"
 #include "solver/coupling/hydro_matrices.hpp"
 #include "solver/coupling/wet_modes.hpp"
@@ -32,13 +34,6 @@ nlohmann::ordered_json Location(const RunConfig& c, const CaseMeshes& m, int nod
 
 /// Span and thickness unit vectors of the key blade (mode labels).
 void BladeAxes(const CaseMeshes& m, Eigen::Vector3d& span, Eigen::Vector3d& thickness);
-
-std::string Fmt(double v, int digits = 5);
-/// Fmt with an explicit sign (+0.08, -1.2).
-std::string Signed(double v, int digits = 5);
-
-/// Wall time since t0 [s].
-double Seconds(std::chrono::steady_clock::time_point t0);
 
 /// The case's structural model: material, assembler and the matrices every analysis needs.
 /// Built in place (the assembler references the material); a bad element (negative Jacobian,

@@ -18,7 +18,7 @@
 #include <yaml-cpp/parser.h>
 
 #include "hf/config.hpp"
-#include "parametrization/geometry/design_vector.hpp"
+#include "parametrization/geometry/blade_variable.hpp"
 #include "parametrization/geometry/radial_distribution.hpp"
 #include "parametrization/geometry/section.hpp"
 #include "studies/config/enum_names.hpp"

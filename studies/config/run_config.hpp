@@ -16,7 +16,7 @@
 
 #include "parametrization/geometry/blade_geometry.hpp"
 #include "parametrization/meshing/mesh_options.hpp"
-#include "solver/bem/wake_field.hpp"
+#include "parametrization/flow/wake_field.hpp"
 
 namespace hf {
 
@@ -136,7 +136,7 @@ struct OptimizeVariableConfig {
   double lower = 0.9, upper = 1.1;
 };
 
-/// Design optimisation (keys optimize.*; optimizer/propeller_problem.hpp).
+/// Design optimisation (keys optimize.*; optimizer/propeller/propeller_problem.hpp).
 struct OptimizeConfig {
   std::string driver = "nlopt:LD_SLSQP";
   std::string compare_driver;          ///< second driver from the same start ("" = none)

@@ -1,6 +1,6 @@
 /// \file wake_file.hpp
 /// \brief Reads an effective-wake file (key flow.wake_file) into a WakeField
-/// (solver/bem/wake_field.hpp: angles from top dead centre in the direction of rotation, velocity
+/// (parametrization/flow/wake_field.hpp: angles from top dead centre in the direction of rotation, velocity
 /// fractions of the reference speed V_ref = J n D; v_x downstream, v_t in the direction of rotation,
 /// v_r outwards).
 ///
@@ -19,7 +19,7 @@
 
 #include <filesystem>
 
-#include "solver/bem/wake_field.hpp"
+#include "parametrization/flow/wake_field.hpp"
 
 namespace hf {
 

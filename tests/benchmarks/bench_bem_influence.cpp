@@ -8,7 +8,7 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
-#include "solver/bem/body_meshes.hpp"
+#include "tests/support/body_meshes.hpp"
 #include "solver/bem/influence.hpp"
 
 namespace {

@@ -13,7 +13,7 @@
 
 #include "parametrization/meshing/panel_mesh.hpp"
 #include "parametrization/meshing/solid_mesh.hpp"
-#include "solver/coupling/propeller_hydroelastic.hpp"
+#include "solver/coupling/propeller_evaluation.hpp"
 #include "tests/support/blade_fixtures.hpp"
 
 namespace {
@@ -76,19 +76,24 @@ BENCHMARK(BM_LumpedAddedMassAndDamping4119)->Args({40, 20})->Args({60, 30})->Uni
 void BM_SteadyHydroelastic4119(benchmark::State& state) {
   const Case c = Make4119(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   const hf::IsotropicMaterial mat(75e9, 0.33, 2800);
-  hf::PropellerHydroelasticOptions o;
+  hf::PropellerEvaluationOptions o;  // the steady hydroelastic analysis
+  o.stages.deformed_iteration = true;
+  o.stages.dry_modes = true;
+  o.stages.wet_modes = true;
+  o.stages.consistent_basis = 30;
+  o.measure_pitch = true;
   o.rpm = 1050;
   o.diameter = 0.3048;
   o.modal.num_modes = 6;
-  hf::PropellerHydroelasticResult r;
+  hf::PropellerEvaluation r;
   for (auto _ : state) {
-    r = hf::RunPropellerHydroelastic(c.raw, c.solid, mat, o);
+    r = hf::EvaluatePropeller(c.raw, c.solid, mat, o);
     if (!r.status.ok()) state.SkipWithError(r.status.message.c_str());
   }
-  state.counters["bem_s"] = r.seconds_bem;
-  state.counters["coupling_s"] = r.seconds_coupling;
-  state.counters["static_s"] = r.seconds_static;
-  state.counters["modes_s"] = r.seconds_modal;
+  state.counters["bem_s"] = r.timings.bem;
+  state.counters["coupling_s"] = r.timings.hydro_matrices;
+  state.counters["static_s"] = r.timings.structure;
+  state.counters["modes_s"] = r.timings.modes;
   state.counters["iterations"] = static_cast<double>(r.iterations.size() - 1);
   state.counters["f1_wet_hz"] = r.wet.frequencies_hz.size() ? r.wet.frequencies_hz[0] : 0.0;
   state.counters["peak_rss_MB"] = PeakRssMb();

@@ -25,7 +25,7 @@
 #include "parametrization/meshing/panel_mesh.hpp"
 #include "parametrization/meshing/solid_mesh.hpp"
 #include "solver/fem/assembler.hpp"
-#include "solver/fem/box_mesh.hpp"
+#include "tests/support/box_mesh.hpp"
 #include "solver/fem/modal.hpp"
 #include "tests/support/blade_fixtures.hpp"
 

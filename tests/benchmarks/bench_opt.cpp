@@ -11,7 +11,7 @@
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
-#include "optimizer/propeller_problem.hpp"
+#include "optimizer/propeller/propeller_problem.hpp"
 #include "tests/support/blade_fixtures.hpp"
 
 namespace {

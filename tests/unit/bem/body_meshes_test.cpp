@@ -1,10 +1,10 @@
-// Closed validation bodies (solver/bem/body_meshes.hpp): counts, watertightness, orientation.
+// Closed validation bodies (tests/support/body_meshes.hpp): counts, watertightness, orientation.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "parametrization/core/error.hpp"
-#include "solver/bem/body_meshes.hpp"
+#include "tests/support/body_meshes.hpp"
 
 namespace hf {
 namespace {

@@ -1,6 +1,6 @@
 // Symmetry plane (rigid wall, method of images) for the closed-body Morino solver
 // (solver/bem/influence.hpp SymmetryPlane, solver/bem/closed_body.hpp) and the hemisphere mesh
-// (solver/bem/body_meshes.hpp MakeHemisphereMesh).
+// (tests/support/body_meshes.hpp MakeHemisphereMesh).
 //
 // Reference case: a hemisphere of radius a sitting on the wall y = 0 (open at the wall). With
 // its image it is the full sphere, so for motions parallel to the wall it must reproduce the
@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "parametrization/core/error.hpp"
-#include "solver/bem/body_meshes.hpp"
+#include "tests/support/body_meshes.hpp"
 #include "solver/bem/closed_body.hpp"
 #include "solver/bem/influence.hpp"
 

@@ -6,7 +6,7 @@
 
 #include <array>
 
-#include "parametrization/geometry/types.hpp"
+#include "parametrization/core/types.hpp"
 #include "parametrization/core/quadrature.hpp"
 
 namespace hf::test {

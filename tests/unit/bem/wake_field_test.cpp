@@ -1,4 +1,4 @@
-// WakeField (solver/bem/wake_field.hpp): the effective inflow wake in the propeller disc.
+// WakeField (parametrization/flow/wake_field.hpp): the effective inflow wake in the propeller disc.
 // Uniform inflow, harmonic description with PCHIP radial interpolation, sampled grids (trigonometric
 // interpolation) and their input errors, the ship/blade angle convention and the disc mean.
 // Every assertion names its reference and tolerance.
@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "parametrization/core/error.hpp"
-#include "solver/bem/wake_field.hpp"
+#include "parametrization/flow/wake_field.hpp"
 
 namespace hf {
 namespace {

@@ -11,7 +11,7 @@
 
 #include "parametrization/core/error.hpp"
 #include "solver/fem/assembler.hpp"
-#include "solver/fem/box_mesh.hpp"
+#include "tests/support/box_mesh.hpp"
 #include "solver/fem/modal.hpp"
 #include "solver/fem/stress.hpp"
 

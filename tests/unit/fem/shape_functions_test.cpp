@@ -1,6 +1,6 @@
-// Tests of parametrization/meshing/shape_functions (used by solver/fem): partition of unity,
+// Tests of parametrization/core/shape_functions (used by solver/fem): partition of unity,
 // Kronecker property, derivatives vs central differences, quadrature exactness.
-#include "parametrization/meshing/shape_functions.hpp"
+#include "parametrization/core/shape_functions.hpp"
 
 #include <gtest/gtest.h>
 

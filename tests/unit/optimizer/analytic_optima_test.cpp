@@ -29,7 +29,7 @@
 
 #include <iostream>
 
-#include "optimizer/optimize.hpp"
+#include "optimizer/core/optimize.hpp"
 #include "tests/unit/optimizer/test_problems.hpp"
 
 namespace hf {

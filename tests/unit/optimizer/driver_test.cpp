@@ -5,9 +5,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "optimizer/ipopt_driver.hpp"
-#include "optimizer/nlopt_driver.hpp"
-#include "optimizer/optimize.hpp"
+#include "optimizer/core/ipopt_driver.hpp"
+#include "optimizer/core/nlopt_driver.hpp"
+#include "optimizer/core/optimize.hpp"
 #include "parametrization/core/error.hpp"
 #include "tests/unit/optimizer/test_problems.hpp"
 

@@ -1,6 +1,6 @@
 // Frequency windows between excitation orders and the worst separation over the rpm range
-// (optimizer/frequency_windows.hpp, docs/theory.md 10(a)).
-#include "optimizer/frequency_windows.hpp"
+// (optimizer/propeller/frequency_windows.hpp, docs/theory.md 10(a)).
+#include "optimizer/propeller/frequency_windows.hpp"
 
 #include <gtest/gtest.h>
 

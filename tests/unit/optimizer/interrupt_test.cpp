@@ -1,4 +1,4 @@
-// DriverOptions::interrupt (optimizer/driver.hpp): once the flag is set the evaluation under way
+// DriverOptions::interrupt (optimizer/core/driver.hpp): once the flag is set the evaluation under way
 // finishes, the next one is refused and the run ends with StatusCode::kInterrupted, the
 // evaluations made so far counted and the best of them reported.
 #include <gtest/gtest.h>
@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "optimizer/driver.hpp"
-#include "optimizer/optimize.hpp"
+#include "optimizer/core/driver.hpp"
+#include "optimizer/core/optimize.hpp"
 #include "tests/unit/optimizer/test_problems.hpp"
 
 namespace hf {

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "optimizer/optimize.hpp"
-#include "optimizer/problem.hpp"
-#include "optimizer/reduced_problem.hpp"
+#include "optimizer/core/optimize.hpp"
+#include "optimizer/core/problem.hpp"
+#include "optimizer/core/reduced_problem.hpp"
 #include "parametrization/core/error.hpp"
 #include "tests/unit/optimizer/test_problems.hpp"
 

@@ -1,8 +1,8 @@
-// The propeller design evaluation (optimizer/propeller_design.hpp): the KS stress aggregate, the
+// The propeller design evaluation (optimizer/propeller/propeller_design.hpp): the KS stress aggregate, the
 // checks of PropellerDesignSetup, the blade of a design vector (offset, scale and linear modes of
-// parametrization/geometry/design_vector.hpp), refused blades as statuses, one coarse evaluation;
-// and the cheap input checks of PropellerProblem (optimizer/propeller_problem.hpp).
-#include "optimizer/propeller_design.hpp"
+// parametrization/geometry/blade_variable.hpp), refused blades as statuses, one coarse evaluation;
+// and the cheap input checks of PropellerProblem (optimizer/propeller/propeller_problem.hpp).
+#include "optimizer/propeller/propeller_design.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,9 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "optimizer/propeller_problem.hpp"
+#include "optimizer/propeller/propeller_problem.hpp"
 #include "parametrization/core/error.hpp"
-#include "parametrization/geometry/design_vector.hpp"
+#include "parametrization/geometry/blade_variable.hpp"
+#include "tests/support/design_vector.hpp"
 #include "tests/support/blade_fixtures.hpp"
 #include "tests/unit/optimizer/test_problems.hpp"
 

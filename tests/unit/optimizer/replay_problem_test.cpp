@@ -1,14 +1,14 @@
-// Resumable runs (optimizer/replay_problem.hpp): a run records its evaluations; a resumed run
+// Resumable runs (optimizer/core/replay_problem.hpp): a run records its evaluations; a resumed run
 // replays the record bitwise, computes after it, and stops replaying at the first point that
 // differs (diverged()); the sink sees the computed evaluations only.
-#include "optimizer/replay_problem.hpp"
+#include "optimizer/core/replay_problem.hpp"
 
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
-#include "optimizer/optimize.hpp"
+#include "optimizer/core/optimize.hpp"
 #include "tests/unit/optimizer/test_problems.hpp"
 
 namespace hf {

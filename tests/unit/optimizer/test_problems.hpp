@@ -27,7 +27,7 @@
 #include <utility>
 #include <vector>
 
-#include "optimizer/problem.hpp"
+#include "optimizer/core/problem.hpp"
 #include "parametrization/core/error.hpp"
 
 namespace hf::test {

@@ -1,5 +1,5 @@
-// CalculiX deck of a solid mesh (parametrization/meshing/calculix_writer.hpp).
-#include "parametrization/meshing/calculix_writer.hpp"
+// CalculiX deck of a solid mesh (tests/support/calculix_writer.hpp).
+#include "tests/support/calculix_writer.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,6 @@
-// Design variables on the radial distributions (parametrization/geometry/design_vector.hpp).
-#include "parametrization/geometry/design_vector.hpp"
+// Design variables on the radial distributions (parametrization/geometry/blade_variable.hpp) and the
+// test-support DesignVector (tests/support/design_vector.hpp).
+#include "tests/support/design_vector.hpp"
 
 #include <gtest/gtest.h>
 

@@ -9,7 +9,7 @@
 #include <cstring>
 #include <set>
 
-#include "parametrization/meshing/shape_functions.hpp"
+#include "parametrization/core/shape_functions.hpp"
 #include "tests/support/blade_fixtures.hpp"
 
 namespace hf {

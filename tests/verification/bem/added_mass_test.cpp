@@ -12,7 +12,7 @@
 #include <limits>
 #include <vector>
 
-#include "solver/bem/body_meshes.hpp"
+#include "tests/support/body_meshes.hpp"
 #include "solver/bem/closed_body.hpp"
 #include "tests/support/test_util.hpp"
 

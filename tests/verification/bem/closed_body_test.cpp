@@ -14,7 +14,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "solver/bem/body_meshes.hpp"
+#include "tests/support/body_meshes.hpp"
 #include "solver/bem/closed_body.hpp"
 #include "solver/bem/influence.hpp"
 

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "solver/bem/body_meshes.hpp"
+#include "tests/support/body_meshes.hpp"
 #include "solver/bem/closed_body.hpp"
 #include "solver/coupling/hydro_matrices.hpp"
 #include "solver/coupling/wet_modes.hpp"

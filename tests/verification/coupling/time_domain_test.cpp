@@ -14,7 +14,7 @@
 #include "parametrization/meshing/panel_mesh.hpp"
 #include "parametrization/meshing/solid_mesh.hpp"
 #include "solver/bem/unsteady_solver.hpp"
-#include "solver/coupling/propeller_time_domain.hpp"
+#include "solver/coupling/propeller_evaluation.hpp"
 #include "solver/fem/assembler.hpp"
 #include "solver/fem/static_solver.hpp"
 #include "tests/support/blade_fixtures.hpp"
@@ -72,7 +72,13 @@ TEST(TimeDomain, ConstantLoadGivesTheStaticDeflection) {
 TEST(TimeDomainC4, LowStiffnessNearAShaftHarmonicAmplifiesIt) {
   const Blade b = Dtmb4119Coarse(6.0);
   const WakeField wake = MultiHarmonicWake();
-  PropellerTimeDomainOptions o;
+  PropellerEvaluationOptions o;  // as the hydroelastic analysis with coupling.time_domain runs it
+  o.stages.time_domain = true;
+  o.repanel_wake = false;
+  o.steady_in_mean_wake = true;
+  o.accept_unconverged_bem = true;
+  o.modal.num_modes = 3;
+  o.wake = &wake;
   o.rpm = 1050;
   o.diameter = 0.3048;
   o.unsteady.step_deg = 6.0;
@@ -80,21 +86,21 @@ TEST(TimeDomainC4, LowStiffnessNearAShaftHarmonicAmplifiesIt) {
   const double n = o.rpm / 60.0;
   auto run = [&](double e) {
     const IsotropicMaterial mat(e, 0.33, 2800);
-    return RunPropellerTimeDomain(b.panels, b.solid, mat, wake, o);
+    return EvaluatePropeller(b.panels, b.solid, mat, o);
   };
   const double e0 = 75e9;
-  const PropellerTimeDomainResult stiff = run(e0);
+  const PropellerEvaluation stiff = run(e0);
   ASSERT_TRUE(stiff.status.ok()) << stiff.status.message;
   const int k = 4;  // target shaft order
   // Stiff blade: elastic and rigid K_T harmonics differ little at orders 1..3.
-  const Eigen::VectorXd hr = HarmonicAmplitudes(-stiff.rigid.col(0), 6), he = HarmonicAmplitudes(-stiff.elastic.col(0), 6);
+  const Eigen::VectorXd hr = HarmonicAmplitudes(-stiff.rigid_coefficients.col(0), 6), he = HarmonicAmplitudes(-stiff.elastic_coefficients.col(0), 6);
   for (int q = 1; q <= 3; ++q) {
     std::printf("[C4] E 75 GPa: K_T harmonic %d rigid %.4e elastic %.4e (%+.2f %%)\n", q, hr[q], he[q], 100 * (he[q] / hr[q] - 1));
     EXPECT_LT(std::abs(he[q] / hr[q] - 1), 0.02);
   }
   // Soft blade: first wet mode 6 % above k n (E scaled twice: f ~ sqrt(E), plus rotation effects).
   double e = e0;
-  PropellerTimeDomainResult soft = stiff;
+  PropellerEvaluation soft = stiff;
   for (int it = 0; it < 2; ++it) {
     e *= std::pow(1.06 * k * n / soft.wet.frequencies_hz[0], 2);
     soft = run(e);
@@ -105,7 +111,7 @@ TEST(TimeDomainC4, LowStiffnessNearAShaftHarmonicAmplifiesIt) {
               stiff.wet.frequencies_hz[0], stiff.wet.frequencies_hz[0] / n, e, soft.wet.frequencies_hz[0],
               soft.wet.frequencies_hz[0] / (k * n), k);
   // Tip displacement normal to the blade: its harmonic k against the quasi-static E scaling.
-  auto tip_harmonics = [&](const PropellerTimeDomainResult& r) {
+  auto tip_harmonics = [&](const PropellerEvaluation& r) {
     Eigen::VectorXd best = Eigen::VectorXd::Zero(7);
     for (int c = 0; c < 3; ++c) {
       const Eigen::VectorXd h = HarmonicAmplitudes(r.response.tip_displacement.col(c), 6);
@@ -122,7 +128,7 @@ TEST(TimeDomainC4, LowStiffnessNearAShaftHarmonicAmplifiesIt) {
   for (int q = 2; q <= 6; ++q)
     if (uf[q] > uf[dominant]) dominant = q;
   EXPECT_EQ(dominant, k);  // the displacement oscillates k times a revolution
-  const Eigen::VectorXd sr = HarmonicAmplitudes(-soft.rigid.col(0), 6), se = HarmonicAmplitudes(-soft.elastic.col(0), 6);
+  const Eigen::VectorXd sr = HarmonicAmplitudes(-soft.rigid_coefficients.col(0), 6), se = HarmonicAmplitudes(-soft.elastic_coefficients.col(0), 6);
   std::printf("[C4] soft: K_T harmonic %d rigid %.4e elastic %.4e (%+.1f %%)\n", k, sr[k], se[k], 100 * (se[k] / sr[k] - 1));
   EXPECT_GT(std::abs(se[k] / sr[k] - 1), 0.1);  // the hydroelastic force changes that harmonic
 }

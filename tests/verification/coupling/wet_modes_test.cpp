@@ -3,7 +3,7 @@
 //   in still water, root plane a rigid wall, lumped (paper eq. 43) and consistent added mass, against
 //   the strip-theory beam values of paper eq. 52 (2-D added mass pi rho a^2 per unit span);
 // - docs/validation.md C3: the DTMB 4119 blade (studies/cases/dtmb4119_hydroelastic.yaml) through the full
-//   steady hydroelastic pipeline RunPropellerHydroelastic: wet/dry ratios, the deformed-blade
+//   steady hydroelastic pipeline (EvaluatePropeller with the hydroelastic stages): wet/dry ratios, the deformed-blade
 //   iteration, load and added-mass conservation; and the soft (15 GPa) blade of C4 for the trends.
 // Every assertion names its reference and tolerance; all numbers are printed with "[C1]" / "[C3]".
 #include <gtest/gtest.h>
@@ -15,12 +15,14 @@
 #include <memory>
 #include <vector>
 
+#include "parametrization/core/timing.hpp"
 #include "parametrization/geometry/blade_geometry.hpp"
 #include "parametrization/meshing/panel_mesh.hpp"
 #include "parametrization/meshing/solid_mesh.hpp"
 #include "solver/coupling/hydro_matrices.hpp"
 #include "solver/coupling/load_transfer.hpp"
-#include "solver/coupling/propeller_hydroelastic.hpp"
+#include "solver/coupling/added_mass.hpp"
+#include "solver/coupling/propeller_evaluation.hpp"
 #include "solver/coupling/wet_modes.hpp"
 #include "solver/fem/assembler.hpp"
 #include "solver/fem/material.hpp"
@@ -30,10 +32,6 @@
 
 namespace hf {
 namespace {
-
-double Seconds(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // ------------------------------------------------------------------------------------------------
 // C1: elliptic hydrofoil in water
@@ -302,7 +300,7 @@ const PropellerMeshes& Dtmb4119Meshes() {
 }
 
 struct PropellerRun {
-  PropellerHydroelasticResult r;
+  PropellerEvaluation r;
   std::vector<int> wet_of_dry;
   std::vector<double> pair_mac;
   std::vector<ModeType> dry_type;
@@ -318,7 +316,11 @@ PropellerRun RunDtmb4119(double youngs_modulus, int consistent_basis) {
   const auto t0 = std::chrono::steady_clock::now();
   const PropellerMeshes& m = Dtmb4119Meshes();
   const IsotropicMaterial mat(youngs_modulus, 0.33, 2800);  // model-scale aluminium (Young 2007, sect. 5)
-  PropellerHydroelasticOptions o;                           // the case file's values
+  PropellerEvaluationOptions o;                             // the case file's values
+  o.stages.deformed_iteration = true;
+  o.stages.dry_modes = true;
+  o.stages.wet_modes = true;
+  o.measure_pitch = true;
   o.advance_ratio = 0.833;
   o.rpm = 1050;
   o.diameter = 0.3048;
@@ -326,11 +328,10 @@ PropellerRun RunDtmb4119(double youngs_modulus, int consistent_basis) {
   o.bem.friction_coefficient = 0.004;
   o.bem.rho = kRhoWater;
   o.modal.num_modes = 6;
-  o.consistent_basis = consistent_basis;
-  o.deformed_iteration = true;
-  o.kt_tolerance = 1e-5;
+  o.stages.consistent_basis = consistent_basis;
+  o.iteration.kt_tolerance = 1e-5;
   PropellerRun run;
-  run.r = RunPropellerHydroelastic(m.panels, m.solid, mat, o);
+  run.r = EvaluatePropeller(m.panels, m.solid, mat, o);
   run.seconds = Seconds(t0);
   if (!run.r.status.ok() || run.r.wet.modes.cols() == 0) return run;
   const Eigen::MatrixXd mac = Mac(run.r.dry.modes, run.r.wet.modes);
@@ -357,9 +358,9 @@ PropellerRun RunDtmb4119(double youngs_modulus, int consistent_basis) {
 }
 
 void PrintPropeller(const char* label, const PropellerRun& p) {
-  const PropellerHydroelasticResult& r = p.r;
+  const PropellerEvaluation& r = p.r;
   std::printf("[C3] %s (%.2f s: BEM %.2f, coupling %.2f, static %.2f, modes %.2f): status %s %s\n", label, p.seconds,
-              r.seconds_bem, r.seconds_coupling, r.seconds_static, r.seconds_modal, r.status.ok() ? "ok" : "NOT ok",
+              r.timings.bem, r.timings.hydro_matrices, r.timings.structure, r.timings.modes, r.status.ok() ? "ok" : "NOT ok",
               r.status.message.c_str());
   double max_norm = 0;
   for (Eigen::Index a = 0; a < r.u_full.size() / 3; ++a) max_norm = std::max(max_norm, r.u_full.segment<3>(3 * a).norm());
@@ -390,7 +391,7 @@ void PrintPropeller(const char* label, const PropellerRun& p) {
 TEST(WetModesC3, Dtmb4119AluminiumAndSoftBlade) {
   const PropellerRun alu = RunDtmb4119(75e9, 30);  // docs/validation.md C3: E = 75 GPa
   PrintPropeller("DTMB 4119, E 75 GPa", alu);
-  const PropellerHydroelasticResult& r = alu.r;
+  const PropellerEvaluation& r = alu.r;
   ASSERT_TRUE(r.status.ok()) << r.status.message;  // the pipeline and the deformed-blade iteration settle
   ASSERT_EQ(r.dry.frequencies_hz.size(), 6);
   ASSERT_EQ(r.wet.frequencies_hz.size(), 6);

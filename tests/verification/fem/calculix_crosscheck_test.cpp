@@ -11,8 +11,8 @@
 #include <string>
 #include <unistd.h>
 
-#include "parametrization/meshing/calculix_writer.hpp"
-#include "solver/fem/box_mesh.hpp"
+#include "tests/support/calculix_writer.hpp"
+#include "tests/support/box_mesh.hpp"
 #include "tests/support/blade_fixtures.hpp"
 #include "tests/verification/fem/fem_cases.hpp"
 

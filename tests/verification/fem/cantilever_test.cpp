@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "solver/fem/assembler.hpp"
-#include "solver/fem/box_mesh.hpp"
+#include "tests/support/box_mesh.hpp"
 #include "solver/fem/modal.hpp"
 #include "solver/fem/static_solver.hpp"
 

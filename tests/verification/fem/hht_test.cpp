@@ -9,7 +9,7 @@
 #include <numbers>
 
 #include "solver/fem/assembler.hpp"
-#include "solver/fem/box_mesh.hpp"
+#include "tests/support/box_mesh.hpp"
 
 namespace hf {
 namespace {

@@ -5,7 +5,7 @@
 #include <ostream>
 
 #include "solver/fem/assembler.hpp"
-#include "solver/fem/box_mesh.hpp"
+#include "tests/support/box_mesh.hpp"
 #include "solver/fem/static_solver.hpp"
 #include "solver/fem/stress.hpp"
 

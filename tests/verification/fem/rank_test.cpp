@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "parametrization/core/error.hpp"
-#include "solver/fem/box_mesh.hpp"
+#include "tests/support/box_mesh.hpp"
 #include "solver/fem/static_solver.hpp"
 #include "tests/support/blade_fixtures.hpp"
 #include "tests/verification/fem/fem_cases.hpp"

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <iostream>
 
-#include "optimizer/propeller_problem.hpp"
+#include "optimizer/propeller/propeller_problem.hpp"
 #include "tests/support/blade_fixtures.hpp"
 
 namespace hf {
