@@ -70,6 +70,13 @@ struct FoilParams {
   void Validate() const;
 };
 
+/// The names of the foil planforms in a case file (enum_table.hpp).
+inline constexpr std::array<EnumName<FoilParams::Planform>, 2> kPlanformNames = {{
+    {FoilParams::Planform::kRectangular, "rectangular"},
+    {FoilParams::Planform::kElliptic, "elliptic"},
+}};
+constexpr const auto& NameTable(FoilParams::Planform) { return kPlanformNames; }
+
 /// Spanwise sections of a blade, as the meshers see it.
 class BladeSurface {
  public:

@@ -7,27 +7,10 @@
 namespace hf {
 
 BladeQuantity ParseBladeQuantity(const std::string& n, const std::string& key) {
-  if (n == "chord") return BladeQuantity::kChord;
-  if (n == "pitch") return BladeQuantity::kPitch;
-  if (n == "skew") return BladeQuantity::kSkew;
-  if (n == "rake") return BladeQuantity::kRake;
-  if (n == "camber") return BladeQuantity::kCamber;
-  if (n == "thickness") return BladeQuantity::kThickness;
-  throw InputError(key, "unknown blade quantity '" + n +
-                            "'; allowed: chord, pitch, skew, rake, camber, thickness");
+  return ParseName<BladeQuantity>(n, key, "blade quantity");
 }
 
-std::string ToString(BladeQuantity q) {
-  switch (q) {
-    case BladeQuantity::kChord: return "chord";
-    case BladeQuantity::kPitch: return "pitch";
-    case BladeQuantity::kSkew: return "skew";
-    case BladeQuantity::kRake: return "rake";
-    case BladeQuantity::kCamber: return "camber";
-    case BladeQuantity::kThickness: return "thickness";
-  }
-  return "?";
-}
+std::string ToString(BladeQuantity q) { return ToName(q); }
 
 RadialDistribution& Distribution(PropellerParams& p, BladeQuantity q) {
   switch (q) {

@@ -15,6 +15,16 @@
 namespace hf {
 
 enum class BladeQuantity { kChord, kPitch, kSkew, kRake, kCamber, kThickness };
+/// The names of the blade quantities in a case file (optimize.variables[i].quantity; enum_table.hpp).
+inline constexpr std::array<EnumName<BladeQuantity>, 6> kBladeQuantityNames = {{
+    {BladeQuantity::kChord, "chord"},
+    {BladeQuantity::kPitch, "pitch"},
+    {BladeQuantity::kSkew, "skew"},
+    {BladeQuantity::kRake, "rake"},
+    {BladeQuantity::kCamber, "camber"},
+    {BladeQuantity::kThickness, "thickness"},
+}};
+constexpr const auto& NameTable(BladeQuantity) { return kBladeQuantityNames; }
 BladeQuantity ParseBladeQuantity(const std::string& name, const std::string& key);
 std::string ToString(BladeQuantity q);
 
@@ -28,6 +38,14 @@ struct BladeVariable {
   double lower = -1.0, upper = 1.0; ///< bounds on x
   double initial() const { return mode == Mode::kScale ? 1.0 : 0.0; }
 };
+
+/// The names of the modes in a case file (optimize.variables[i].mode; enum_table.hpp).
+inline constexpr std::array<EnumName<BladeVariable::Mode>, 3> kBladeVariableModeNames = {{
+    {BladeVariable::Mode::kOffset, "offset"},
+    {BladeVariable::Mode::kScale, "scale"},
+    {BladeVariable::Mode::kLinear, "linear"},
+}};
+constexpr const auto& NameTable(BladeVariable::Mode) { return kBladeVariableModeNames; }
 
 class DesignVector {
  public:

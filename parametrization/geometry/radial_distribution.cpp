@@ -27,22 +27,10 @@ class Linear final : public Interpolant1D {
 }  // namespace
 
 DistributionKind ParseDistributionKind(const std::string& n, const std::string& key) {
-  if (n == "cubic") return DistributionKind::kCubicSpline;
-  if (n == "monotone") return DistributionKind::kMonotone;
-  if (n == "bspline") return DistributionKind::kBSpline;
-  if (n == "linear") return DistributionKind::kLinear;
-  throw InputError(key, "unknown interpolation '" + n + "'; allowed: cubic, monotone, linear, bspline");
+  return ParseName<DistributionKind>(n, key, "interpolation");
 }
 
-std::string ToString(DistributionKind k) {
-  switch (k) {
-    case DistributionKind::kCubicSpline: return "cubic";
-    case DistributionKind::kMonotone: return "monotone";
-    case DistributionKind::kBSpline: return "bspline";
-    case DistributionKind::kLinear: return "linear";
-  }
-  return "?";
-}
+std::string ToString(DistributionKind k) { return ToName(k); }
 
 RadialDistribution::RadialDistribution(DistributionKind kind, std::vector<double> s,
                                        std::vector<double> v)

@@ -11,11 +11,21 @@
 #include <string>
 #include <vector>
 
+#include "parametrization/core/enum_table.hpp"
 #include "parametrization/geometry/interpolation.hpp"
 
 namespace hf {
 
 enum class DistributionKind { kCubicSpline, kMonotone, kBSpline, kLinear };
+
+/// The names of the interpolants in a case file (enum_table.hpp).
+inline constexpr std::array<EnumName<DistributionKind>, 4> kDistributionKindNames = {{
+    {DistributionKind::kCubicSpline, "cubic"},
+    {DistributionKind::kMonotone, "monotone"},
+    {DistributionKind::kLinear, "linear"},
+    {DistributionKind::kBSpline, "bspline"},
+}};
+constexpr const auto& NameTable(DistributionKind) { return kDistributionKindNames; }
 
 DistributionKind ParseDistributionKind(const std::string& name, const std::string& key);
 std::string ToString(DistributionKind k);

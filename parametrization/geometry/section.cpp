@@ -80,42 +80,15 @@ double NacaMeanlineASlope(double a, double x) {
 }
 
 ThicknessForm ParseThicknessForm(const std::string& n, const std::string& key) {
-  if (n == "naca66_tmb") return ThicknessForm::kNaca66TmbModified;
-  if (n == "naca4") return ThicknessForm::kNaca4Digit;
-  if (n == "elliptic") return ThicknessForm::kElliptic;
-  if (n == "rectangular") return ThicknessForm::kRectangular;
-  throw InputError(key, "unknown thickness form '" + n +
-                            "'; allowed: naca66_tmb, naca4, elliptic, rectangular");
+  return ParseName<ThicknessForm>(n, key, "thickness form");
 }
 
 MeanlineForm ParseMeanlineForm(const std::string& n, const std::string& key) {
-  if (n == "naca_a08") return MeanlineForm::kNacaA08;
-  if (n == "parabolic") return MeanlineForm::kParabolic;
-  if (n == "circular_arc") return MeanlineForm::kCircularArc;
-  if (n == "none") return MeanlineForm::kNone;
-  throw InputError(key, "unknown mean line '" + n +
-                            "'; allowed: naca_a08, parabolic, circular_arc, none");
+  return ParseName<MeanlineForm>(n, key, "mean line");
 }
 
-std::string ToString(ThicknessForm f) {
-  switch (f) {
-    case ThicknessForm::kNaca66TmbModified: return "naca66_tmb";
-    case ThicknessForm::kNaca4Digit: return "naca4";
-    case ThicknessForm::kElliptic: return "elliptic";
-    case ThicknessForm::kRectangular: return "rectangular";
-  }
-  return "?";
-}
-
-std::string ToString(MeanlineForm f) {
-  switch (f) {
-    case MeanlineForm::kNacaA08: return "naca_a08";
-    case MeanlineForm::kParabolic: return "parabolic";
-    case MeanlineForm::kCircularArc: return "circular_arc";
-    case MeanlineForm::kNone: return "none";
-  }
-  return "?";
-}
+std::string ToString(ThicknessForm f) { return ToName(f); }
+std::string ToString(MeanlineForm f) { return ToName(f); }
 
 const std::vector<double>& SectionShape::Naca66TableX() { return kNaca66X; }
 const std::vector<double>& SectionShape::Naca66TableT() { return kNaca66T; }

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "parametrization/core/enum_table.hpp"
 #include "parametrization/geometry/interpolation.hpp"
 #include "parametrization/geometry/types.hpp"
 
@@ -33,6 +34,22 @@ namespace hf {
 
 enum class ThicknessForm { kNaca66TmbModified, kNaca4Digit, kElliptic, kRectangular };
 enum class MeanlineForm { kNacaA08, kParabolic, kCircularArc, kNone };
+
+/// The names of the thickness forms and mean lines in a case file (enum_table.hpp).
+inline constexpr std::array<EnumName<ThicknessForm>, 4> kThicknessFormNames = {{
+    {ThicknessForm::kNaca66TmbModified, "naca66_tmb"},
+    {ThicknessForm::kNaca4Digit, "naca4"},
+    {ThicknessForm::kElliptic, "elliptic"},
+    {ThicknessForm::kRectangular, "rectangular"},
+}};
+inline constexpr std::array<EnumName<MeanlineForm>, 4> kMeanlineFormNames = {{
+    {MeanlineForm::kNacaA08, "naca_a08"},
+    {MeanlineForm::kParabolic, "parabolic"},
+    {MeanlineForm::kCircularArc, "circular_arc"},
+    {MeanlineForm::kNone, "none"},
+}};
+constexpr const auto& NameTable(ThicknessForm) { return kThicknessFormNames; }
+constexpr const auto& NameTable(MeanlineForm) { return kMeanlineFormNames; }
 
 /// Parses "naca66_tmb", "naca4", "elliptic", "rectangular"; throws hf::InputError naming the allowed set.
 ThicknessForm ParseThicknessForm(const std::string& name, const std::string& key);

@@ -7,24 +7,9 @@
 
 namespace hf {
 
-Spacing ParseSpacing(const std::string& n, const std::string& key) {
-  if (n == "uniform") return Spacing::kUniform;
-  if (n == "cosine") return Spacing::kCosine;
-  if (n == "half_cosine_tip") return Spacing::kHalfCosineTip;
-  if (n == "half_cosine_root") return Spacing::kHalfCosineRoot;
-  throw InputError(key, "unknown spacing '" + n +
-                            "'; allowed: uniform, cosine, half_cosine_tip, half_cosine_root");
-}
+Spacing ParseSpacing(const std::string& n, const std::string& key) { return ParseName<Spacing>(n, key, "spacing"); }
 
-std::string ToString(Spacing s) {
-  switch (s) {
-    case Spacing::kUniform: return "uniform";
-    case Spacing::kCosine: return "cosine";
-    case Spacing::kHalfCosineTip: return "half_cosine_tip";
-    case Spacing::kHalfCosineRoot: return "half_cosine_root";
-  }
-  return "?";
-}
+std::string ToString(Spacing s) { return ToName(s); }
 
 double SpacingParameter(Spacing s, double t) {
   switch (s) {
@@ -42,22 +27,10 @@ double LatticeParameter(Spacing s, int k, int n) {
 }
 
 FeElement ParseFeElement(const std::string& n, const std::string& key) {
-  if (n == "hex20r") return FeElement::kHex20R;
-  if (n == "hex20") return FeElement::kHex20;
-  if (n == "hex8") return FeElement::kHex8;
-  if (n == "hex8i") return FeElement::kHex8I;
-  throw InputError(key, "unknown element '" + n + "'; allowed: hex20r, hex20, hex8, hex8i");
+  return ParseName<FeElement>(n, key, "element");
 }
 
-std::string ToString(FeElement e) {
-  switch (e) {
-    case FeElement::kHex20R: return "hex20r";
-    case FeElement::kHex20: return "hex20";
-    case FeElement::kHex8: return "hex8";
-    case FeElement::kHex8I: return "hex8i";
-  }
-  return "?";
-}
+std::string ToString(FeElement e) { return ToName(e); }
 
 void MeshOptions::Validate() const {
   HF_INPUT_CHECK(chordwise_panels % 2 == 0, "mesh.chordwise_panels",

@@ -5,9 +5,19 @@
 #include <string>
 #include <vector>
 
+#include "parametrization/core/enum_table.hpp"
+
 namespace hf {
 
 enum class Spacing { kUniform, kCosine, kHalfCosineTip, kHalfCosineRoot };
+/// The names of the spacings in a case file (enum_table.hpp).
+inline constexpr std::array<EnumName<Spacing>, 4> kSpacingNames = {{
+    {Spacing::kUniform, "uniform"},
+    {Spacing::kCosine, "cosine"},
+    {Spacing::kHalfCosineTip, "half_cosine_tip"},
+    {Spacing::kHalfCosineRoot, "half_cosine_root"},
+}};
+constexpr const auto& NameTable(Spacing) { return kSpacingNames; }
 Spacing ParseSpacing(const std::string& name, const std::string& key);
 std::string ToString(Spacing s);
 /// Parameter of grid line i of n on [0, 1]. kCosine: 0.5 (1 - cos(pi t)); kHalfCosineTip:
@@ -23,6 +33,14 @@ double SpacingParameter(Spacing s, double t);
 double LatticeParameter(Spacing s, int k, int n);
 
 enum class FeElement { kHex20R, kHex20, kHex8, kHex8I };
+/// The names of the solid elements in a case file (enum_table.hpp).
+inline constexpr std::array<EnumName<FeElement>, 4> kFeElementNames = {{
+    {FeElement::kHex20R, "hex20r"},
+    {FeElement::kHex20, "hex20"},
+    {FeElement::kHex8, "hex8"},
+    {FeElement::kHex8I, "hex8i"},
+}};
+constexpr const auto& NameTable(FeElement) { return kFeElementNames; }
 FeElement ParseFeElement(const std::string& name, const std::string& key);
 std::string ToString(FeElement e);
 

@@ -105,7 +105,7 @@ void AddMeshSummary(const RunConfig& config, const CaseMeshes& m, Json& s) {
                {"solid_elements", m.solid.elements.size()},
                {"hex_elements", hex},
                {"wedge_elements", wedge},
-               {"element", FeElementName(config.mesh.fe_element)},
+               {"element", ToName(config.mesh.fe_element)},
                {"layers", m.solid.layers},
                {"clamped_nodes", m.solid.clamped_nodes.size()},
                {"dofs", 3 * solid_nodes},
@@ -142,7 +142,7 @@ void PrintMeshSummary(const RunConfig& config, const CaseMeshes& m, std::ostream
       << hub << " hub), " << m.panels.nodes.size() << " nodes, NC x MR = " << config.mesh.chordwise_panels << " x "
       << config.mesh.spanwise_panels << "\n";
   out << "  solid mesh  : " << m.solid.elements.size() << " elements (" << hex << " hex, " << wedge << " wedge, "
-      << FeElementName(config.mesh.fe_element) << ", " << m.solid.layers << " layer(s)), " << m.solid.nodes.size()
+      << ToName(config.mesh.fe_element) << ", " << m.solid.layers << " layer(s)), " << m.solid.nodes.size()
       << " nodes, " << 3 * m.solid.nodes.size() << " dofs\n";
   out << "  blade volume: solid " << Sci(m.solid_volume) << " m^3";
   if (m.panel_volume) {

@@ -1,35 +1,30 @@
 /// \file enum_names.hpp
-/// \brief The strings a case file uses for the parametrization's enumerations.
+/// \brief The name tables of the case-file choices that are not an enumeration of their own.
 ///
-/// They are the strings the parsers of the parametrization headers accept (ParseThicknessForm,
-/// ParseMeanlineForm, ParseDistributionKind, ParseSpacing, ParseFeElement); studies_tests checks
-/// that every one of them parses and maps back to the same enumerator, so a rename in either place
-/// is caught. FoilParams::Planform has no parser in parametrization/, so ParsePlanform lives here.
+/// The enumerations carry their tables beside them (parametrization/core/enum_table.hpp explains
+/// the mechanism: ThicknessForm, MeanlineForm, DistributionKind, Spacing, FeElement,
+/// FoilParams::Planform, BladeQuantity, BladeVariable::Mode, GeometryKind, KuttaKind). The keys
+/// here are two-valued choices stored as a bool, the force component stored as an index, and the
+/// analyses; the loader, the schema (and docs/config.md) and the optimisation read these tables.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
+#include "parametrization/core/enum_table.hpp"
 #include "parametrization/geometry/blade_geometry.hpp"
-#include "parametrization/geometry/radial_distribution.hpp"
-#include "parametrization/geometry/section.hpp"
-#include "parametrization/meshing/mesh_options.hpp"
 
 namespace hf {
 
-std::string ThicknessFormName(ThicknessForm f);
-std::vector<std::string> ThicknessFormNames();
-std::string MeanlineFormName(MeanlineForm f);
-std::vector<std::string> MeanlineFormNames();
-/// "cubic", "monotone", "linear", "bspline".
-std::string DistributionKindName(DistributionKind k);
-std::vector<std::string> DistributionKindNames();
-std::string SpacingName(Spacing s);
-std::vector<std::string> SpacingNames();
-std::string FeElementName(FeElement e);
-std::vector<std::string> FeElementNames();
-std::string PlanformName(FoilParams::Planform p);
-std::vector<std::string> PlanformNames();
+/// geometry.propeller.thickness_reference: t0/c (false) or t0/D (true, PropellerParams::thickness_over_diameter).
+inline constexpr std::array<EnumName<bool>, 2> kThicknessReferenceNames = {{{false, "chord"}, {true, "diameter"}}};
+/// *.section.trailing_edge: SectionShape's closed_trailing_edge.
+inline constexpr std::array<EnumName<bool>, 2> kTrailingEdgeNames = {{{true, "closed"}, {false, "blunt"}}};
+/// optimize.force_harmonic.component: the index of the force or moment coefficient (ship frame).
+inline constexpr std::array<EnumName<int>, 6> kForceComponentNames = {
+    {{0, "K_Fx"}, {1, "K_Fy"}, {2, "K_Fz"}, {3, "K_Mx"}, {4, "K_My"}, {5, "K_Mz"}}};
+
 /// Parses "rectangular" or "elliptic"; throws hf::InputError(key, ...) otherwise.
 FoilParams::Planform ParsePlanform(const std::string& name, const std::string& key);
 /// The values of case.analysis: mesh, static, modal, campbell, open_water, unsteady, hydroelastic,

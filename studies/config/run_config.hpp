@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "parametrization/core/enum_table.hpp"
 #include "parametrization/geometry/blade_geometry.hpp"
 #include "parametrization/meshing/mesh_options.hpp"
 #include "solver/bem/wake_field.hpp"
@@ -22,6 +23,11 @@ namespace hf {
 
 /// Kind of blade the case describes (key geometry.kind).
 enum class GeometryKind { kPropeller, kFoil };
+inline constexpr std::array<EnumName<GeometryKind>, 2> kGeometryKindNames = {{
+    {GeometryKind::kPropeller, "propeller"},
+    {GeometryKind::kFoil, "foil"},
+}};
+constexpr const auto& NameTable(GeometryKind) { return kGeometryKindNames; }
 
 /// Isotropic linear-elastic material (keys material.*). Defaults: aluminium.
 struct MaterialConfig {
@@ -77,6 +83,11 @@ struct CampbellConfig {
 
 /// Kutta condition of the steady BEM (key bem.kutta).
 enum class KuttaKind { kPressure, kMorino };
+inline constexpr std::array<EnumName<KuttaKind>, 2> kKuttaKindNames = {{
+    {KuttaKind::kPressure, "pressure"},
+    {KuttaKind::kMorino, "morino"},
+}};
+constexpr const auto& NameTable(KuttaKind) { return kKuttaKindNames; }
 
 /// Steady boundary element method options (keys bem.*; solver/bem/steady_solver.hpp).
 struct BemConfig {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "parametrization/geometry/blade_geometry.hpp"
+#include "parametrization/geometry/design_vector.hpp"
 #include "parametrization/meshing/mesh_options.hpp"
 #include "studies/config/enum_names.hpp"
 #include "studies/config/run_config.hpp"
@@ -109,7 +110,7 @@ std::vector<KeySpec> BuildSchema() {
           .Allowed(AnalysisNames()),
       K("geometry.kind", T::kEnum, "propeller (geometry.propeller.*) or cantilever foil/plate (geometry.foil.*)")
           .Req()
-          .Allowed({"propeller", "foil"}),
+          .Allowed(EnumNames<GeometryKind>()),
       // --- propeller --------------------------------------------------------------------------
       K(p + "blades", T::kInt, "number of blades Z").Def(std::to_string(prop.blades)).Units("-")
           .Min(Incl(1)).Max(Incl(12)),
@@ -120,15 +121,15 @@ std::vector<KeySpec> BuildSchema() {
       K(p + "tip_cut", T::kDouble, "r/R of the last section (the blade is cut there when its tip chord vanishes)")
           .Def(Num(prop.tip_cut)).Units("-").MinKey(p + "hub_ratio").Min(Excl(0)).Max(Incl(1)),
       K(p + "interpolation", T::kEnum, "interpolant of the radial distributions over r/R")
-          .Def("cubic").Allowed(DistributionKindNames()),
+          .Def(ToName(DistributionKind::kCubicSpline)).Allowed(EnumNames<DistributionKind>()),
       K(p + "thickness_reference", T::kEnum, "distributions.thickness is t0/c (chord) or t0/D (diameter)")
-          .Def(prop.thickness_over_diameter ? "diameter" : "chord").Allowed({"chord", "diameter"}),
+          .Def(ToName(kThicknessReferenceNames, prop.thickness_over_diameter)).Allowed(EnumNames(kThicknessReferenceNames)),
       K(p + "section.thickness", T::kEnum, "thickness form of the sections")
-          .Def(ThicknessFormName(prop.section.thickness_form())).Allowed(ThicknessFormNames()),
+          .Def(ToName(prop.section.thickness_form())).Allowed(EnumNames<ThicknessForm>()),
       K(p + "section.meanline", T::kEnum, "mean line of the sections")
-          .Def(MeanlineFormName(prop.section.meanline_form())).Allowed(MeanlineFormNames()),
+          .Def(ToName(prop.section.meanline_form())).Allowed(EnumNames<MeanlineForm>()),
       K(p + "section.trailing_edge", T::kEnum, "closed: thickness removed at the TE (sharp, needed by the wake); blunt: open TE")
-          .Def(prop.section.closed_trailing_edge() ? "closed" : "blunt").Allowed({"closed", "blunt"}),
+          .Def(ToName(kTrailingEdgeNames, prop.section.closed_trailing_edge())).Allowed(EnumNames(kTrailingEdgeNames)),
       K(p + "distributions.r_over_R", T::kDoubleList, "stations r/R of the radial tables, strictly increasing")
           .Req().Units("-").Min(Incl(0)).Max(Incl(1)),
       K(p + "distributions.chord_over_D", T::kDoubleList, "chord c/D at each station (0 allowed at the tip only)")
@@ -151,7 +152,7 @@ std::vector<KeySpec> BuildSchema() {
           .Min(Incl(0.001)).Max(Incl(100)),
       K(f + "chord", T::kDouble, "root chord").Def(Num(foil.chord)).Units("m").Min(Incl(0.001)).Max(Incl(100)),
       K(f + "planform", T::kEnum, "chord distribution over the span")
-          .Def(PlanformName(foil.planform)).Allowed(PlanformNames()),
+          .Def(ToName(foil.planform)).Allowed(EnumNames<FoilParams::Planform>()),
       K(f + "tip_cut", T::kDouble, "y/span of the last section (elliptic planform: < 1)")
           .Def(Num(foil.tip_cut)).Units("-").Min(Excl(0)).Max(Incl(1)),
       K(f + "thickness_over_chord", T::kDouble,
@@ -164,20 +165,20 @@ std::vector<KeySpec> BuildSchema() {
       K(f + "twist_deg", T::kDouble, "linear pre-twist about the mid-chord line at the tip, positive raises the LE")
           .Def(Num(foil.twist_deg)).Units("deg").Min(Incl(-90)).Max(Incl(90)),
       K(f + "section.thickness", T::kEnum, "thickness form of the sections")
-          .Def(ThicknessFormName(foil.section.thickness_form())).Allowed(ThicknessFormNames()),
+          .Def(ToName(foil.section.thickness_form())).Allowed(EnumNames<ThicknessForm>()),
       K(f + "section.meanline", T::kEnum, "mean line of the sections")
-          .Def(MeanlineFormName(foil.section.meanline_form())).Allowed(MeanlineFormNames()),
+          .Def(ToName(foil.section.meanline_form())).Allowed(EnumNames<MeanlineForm>()),
       K(f + "section.trailing_edge", T::kEnum, "closed: thickness removed at the TE; blunt: open TE")
-          .Def(foil.section.closed_trailing_edge() ? "closed" : "blunt").Allowed({"closed", "blunt"}),
+          .Def(ToName(kTrailingEdgeNames, foil.section.closed_trailing_edge())).Allowed(EnumNames(kTrailingEdgeNames)),
       // --- mesh -------------------------------------------------------------------------------
       K("mesh.chordwise_panels", T::kInt, "NC: BEM panels around a section (NC/2 per side; NC/2 solid elements chordwise)")
           .Def(std::to_string(mesh.chordwise_panels)).Units("-").Even().Min(Incl(4)).Max(Incl(400)),
       K("mesh.spanwise_panels", T::kInt, "MR: spanwise strips (= solid elements along the span)")
           .Def(std::to_string(mesh.spanwise_panels)).Units("-").Min(Incl(1)).Max(Incl(200)),
       K("mesh.chordwise_spacing", T::kEnum, "chordwise stations: cosine clusters at LE and TE")
-          .Def(SpacingName(mesh.chordwise_spacing)).Allowed({"cosine", "uniform"}),
+          .Def(ToName(mesh.chordwise_spacing)).Allowed({ToName(Spacing::kCosine), ToName(Spacing::kUniform)}),
       K("mesh.spanwise_spacing", T::kEnum, "spanwise rows (half_cosine_tip clusters at the tip)")
-          .Def(SpacingName(mesh.spanwise_spacing)).Allowed(SpacingNames()),
+          .Def(ToName(mesh.spanwise_spacing)).Allowed(EnumNames<Spacing>()),
       K("mesh.root_cap", T::kBool, "close the root section with panels (when there is no hub)")
           .Def(Bool(mesh.root_cap)),
       K("mesh.wake.enabled", T::kBool, "helical trailing wake (propellers with a sharp TE)").Def(Bool(mesh.wake.enabled)),
@@ -209,7 +210,7 @@ std::vector<KeySpec> BuildSchema() {
       K("mesh.hub.downstream_panels", T::kInt, "hub panels along the downstream part")
           .Def(std::to_string(mesh.hub.downstream_panels)).Units("-").Min(Incl(2)).Max(Incl(100)),
       K("mesh.fe.element", T::kEnum, "solid element: hex20r (C3D20R), hex20 (C3D20), hex8 (C3D8), hex8i (C3D8I)")
-          .Def(FeElementName(mesh.fe_element)).Allowed(FeElementNames()),
+          .Def(ToName(mesh.fe_element)).Allowed(EnumNames<FeElement>()),
       K("mesh.fe.layers", T::kInt, "solid elements through the thickness").Def(std::to_string(mesh.fe_layers))
           .Units("-").Min(Incl(1)).Max(Incl(8)),
       // --- material, output -------------------------------------------------------------------
@@ -248,7 +249,7 @@ std::vector<KeySpec> BuildSchema() {
       K("campbell.margin", T::kDouble, "frequency-separation margin band drawn around each order line")
           .Def(Num(campbell.margin)).Units("-").Min(Incl(0)).Max(Excl(0.5)),
       K("bem.kutta", T::kEnum, "Kutta condition: iterative pressure Kutta (equal TE pressure) or Morino's dphi = phi+ - phi-")
-          .Def(bem.kutta == KuttaKind::kPressure ? "pressure" : "morino").Allowed({"pressure", "morino"}),
+          .Def(ToName(bem.kutta)).Allowed(EnumNames<KuttaKind>()),
       K("bem.friction_coefficient", T::kDouble, "constant skin-friction coefficient C_f of the viscous correction")
           .Def(Num(bem.friction_coefficient)).Units("-").Min(Incl(0)).Max(Incl(0.05)),
       K("bem.kutta_tolerance", T::kDouble, "pressure Kutta: max |Cp(back TE) - Cp(face TE)|, Cp on n^2 D^2")
@@ -344,7 +345,7 @@ std::vector<KeySpec> BuildSchema() {
       K("optimize.force_harmonic.order", T::kInt, "shaft order k of the harmonic (Z = blade rate)").Def(std::to_string(opt.force_order))
           .Units("-").Min(Incl(1)).Max(Incl(60)),
       K("optimize.force_harmonic.component", T::kEnum, "force or moment coefficient, ship frame (K_Fx = -K_T)")
-          .Def(opt.force_component).Allowed({"K_Fx", "K_Fy", "K_Fz", "K_Mx", "K_My", "K_Mz"}),
+          .Def(opt.force_component).Allowed(EnumNames(kForceComponentNames)),
       K("optimize.force_harmonic.bearing", T::kBool, "all blades (bearing force) or the key blade").Def(Bool(opt.force_bearing)),
       K("optimize.force_harmonic.max_ratio", T::kDouble, "harmonic at most this times the start's; 0 = no constraint")
           .Def(Num(opt.force_max_ratio)).Units("-").Min(Incl(0)).Max(Incl(100)),
@@ -363,8 +364,8 @@ std::vector<KeySpec> BuildSchema() {
       K("optimize.frequencies.rpm_max", T::kDouble, "highest shaft speed of the operating range; 0 = flow.rpm").Def("0")
           .Units("rev/min").Min(Incl(0)).Max(Incl(kMaxRpm)),
       K("optimize.variables", T::kVariableList,
-        "design variables: {name, quantity: chord|pitch|skew|rake|camber|thickness|youngs_modulus, index (station, -1 = all),"
-        " mode: offset|scale|linear (offset growing from 0 at the root to x at the tip), lower, upper}; bounds: an offset"
+        "design variables: {name, quantity: " + JoinedNames<BladeQuantity>("|") + "|youngs_modulus, index (station, -1 = all),"
+        " mode: " + JoinedNames<BladeVariable::Mode>("|") + " (offset growing from 0 at the root to x at the tip), lower, upper}; bounds: an offset"
         " within the width of its quantity's range (rake_over_D [-1, 1]: [-2, 2]), a blade scale in [0, 10], E times"
         " its scale in the range of material.youngs_modulus")
           .Note("required for optimize"),

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <charconv>
+#include <optional>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,7 +12,9 @@
 #include <string>
 
 #include "parametrization/core/error.hpp"
+#include "parametrization/geometry/design_vector.hpp"
 #include "studies/config/enum_names.hpp"
+#include "studies/config/run_config.hpp"
 
 namespace hf {
 namespace {
@@ -125,27 +128,49 @@ TEST(Schema, EnumValuesAreThoseOfTheParametrizationParsers) {
   // Reference: the parsers of section.hpp, radial_distribution.hpp, mesh_options.hpp accept every
   // string the schema allows and map it back to the same name.
   for (const std::string& s : FindKey("geometry.propeller.section.thickness")->allowed) {
-    EXPECT_EQ(ThicknessFormName(ParseThicknessForm(s, "k")), s);
+    EXPECT_EQ(ToName(ParseThicknessForm(s, "k")), s);
   }
   for (const std::string& s : FindKey("geometry.foil.section.meanline")->allowed) {
-    EXPECT_EQ(MeanlineFormName(ParseMeanlineForm(s, "k")), s);
+    EXPECT_EQ(ToName(ParseMeanlineForm(s, "k")), s);
   }
   for (const std::string& s : FindKey("geometry.propeller.interpolation")->allowed) {
-    EXPECT_EQ(DistributionKindName(ParseDistributionKind(s, "k")), s);
+    EXPECT_EQ(ToName(ParseDistributionKind(s, "k")), s);
   }
   for (const std::string& s : FindKey("mesh.spanwise_spacing")->allowed) {
-    EXPECT_EQ(SpacingName(ParseSpacing(s, "k")), s);
+    EXPECT_EQ(ToName(ParseSpacing(s, "k")), s);
   }
   for (const std::string& s : FindKey("mesh.chordwise_spacing")->allowed) {
-    EXPECT_EQ(SpacingName(ParseSpacing(s, "k")), s);
+    EXPECT_EQ(ToName(ParseSpacing(s, "k")), s);
   }
   for (const std::string& s : FindKey("mesh.fe.element")->allowed) {
-    EXPECT_EQ(FeElementName(ParseFeElement(s, "k")), s);
+    EXPECT_EQ(ToName(ParseFeElement(s, "k")), s);
   }
   for (const std::string& s : FindKey("geometry.foil.planform")->allowed) {
-    EXPECT_EQ(PlanformName(ParsePlanform(s, "k")), s);
+    EXPECT_EQ(ToName(ParsePlanform(s, "k")), s);
   }
   EXPECT_THROW(ParseThicknessForm("naca67", "geometry.propeller.section.thickness"), InputError);
+}
+
+TEST(Schema, NameTablesReadBothWays) {
+  // Reference: parametrization/core/enum_table.hpp: ToName and FromName are inverse over a table,
+  // the allowed names keep the table's order, and ParseName's message lists them.
+  for (const std::string& s : EnumNames<Spacing>()) EXPECT_EQ(ToName(*FromName<Spacing>(s)), s);
+  for (const std::string& s : EnumNames<BladeVariable::Mode>()) EXPECT_EQ(ToName(*FromName<BladeVariable::Mode>(s)), s);
+  EXPECT_FALSE(FromName<Spacing>("cosinus").has_value());
+  EXPECT_EQ(JoinedNames<DistributionKind>(), "cubic, monotone, linear, bspline");
+  EXPECT_EQ(JoinedNames<BladeQuantity>("|"), "chord|pitch|skew|rake|camber|thickness");
+  EXPECT_EQ(ToName(kTrailingEdgeNames, true), "closed");
+  EXPECT_EQ(FromName(kThicknessReferenceNames, "diameter"), std::optional<bool>(true));
+  EXPECT_EQ(FromName(kForceComponentNames, "K_Mx"), std::optional<int>(3));
+  EXPECT_EQ(FindKey("geometry.kind")->allowed, EnumNames<GeometryKind>());
+  EXPECT_EQ(FindKey("bem.kutta")->allowed, EnumNames<KuttaKind>());
+  try {
+    ParseFeElement("hex27", "mesh.fe.element");
+    ADD_FAILURE() << "hex27 parsed";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "mesh.fe.element");
+    EXPECT_EQ(std::string(e.what()), "unknown element 'hex27'; allowed: hex20r, hex20, hex8, hex8i");
+  }
 }
 
 TEST(Schema, TablesListEveryKey) {
