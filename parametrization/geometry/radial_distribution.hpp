@@ -4,18 +4,28 @@
 /// Defined by control values at abscissae: a table interpolated by a not-a-knot cubic spline or a
 /// monotone cubic, or the control points of a clamped cubic B-spline (abscissae = its Greville
 /// points, first and last give the interval). Design variables act on the control values
-/// (design_vector.hpp), so the interpolant is rebuilt whenever they change.
+/// (blade_variable.hpp), so the interpolant is rebuilt whenever they change.
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "parametrization/core/enum_table.hpp"
 #include "parametrization/geometry/interpolation.hpp"
 
 namespace hf {
 
 enum class DistributionKind { kCubicSpline, kMonotone, kBSpline, kLinear };
+
+/// The names of the interpolants in a case file (enum_table.hpp).
+inline constexpr std::array<EnumName<DistributionKind>, 4> kDistributionKindNames = {{
+    {DistributionKind::kCubicSpline, "cubic"},
+    {DistributionKind::kMonotone, "monotone"},
+    {DistributionKind::kLinear, "linear"},
+    {DistributionKind::kBSpline, "bspline"},
+}};
+constexpr const auto& NameTable(DistributionKind) { return kDistributionKindNames; }
 
 DistributionKind ParseDistributionKind(const std::string& name, const std::string& key);
 std::string ToString(DistributionKind k);

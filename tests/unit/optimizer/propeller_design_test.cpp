@@ -181,7 +181,7 @@ TEST(PropellerDesignSetupValidate, SetupValuesOutsideTheVariables) {
 // ----------------------------------------------------------------------- DesignParams, linear mode
 
 TEST(DesignParams, TheStartIsTheBaselineAndEachModeActsAsDocumented) {
-  // Reference: design_vector.hpp — offset v_k += x, scale v_k *= x, E scaled by its factor; the
+  // Reference: blade_variable.hpp — offset v_k += x, scale v_k *= x, E scaled by its factor; the
   // initial x gives the baseline bitwise. Exact arithmetic on the stored control values (1e-15).
   const PropellerDesignSetup s = SmallSetup({Blade("pitch", BladeQuantity::kPitch, 3, Mode::kOffset, -0.1, 0.1),
                                              Blade("chord", BladeQuantity::kChord, -1, Mode::kScale, 0.8, 1.2), YoungsModulus(0.5, 2)});
