@@ -13,7 +13,7 @@ two recordings number by number:
 floor of rtol times the largest magnitude of its list or object, so that a value that is zero up
 to round-off in a vector of O(1) entries is not compared relative to itself); strings and
 booleans must be equal. Keys that record the run rather than the result (wall time, per-stage
-timings, date, source path, version, memory, threads) are skipped. Exit 0 when everything agrees,
+timings and their shares, date, source path, version, memory, threads) are skipped. Exit 0 when everything agrees,
 1 otherwise, with one line per difference.
 """
 import argparse
@@ -27,7 +27,7 @@ import time
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 SKIP = re.compile(r"^(wall_time_s|timings|timings_s|seconds|mean_seconds|start_evaluation_seconds|"
-                  r"date_utc|source|version|memory.*|threads|peak.*)$")
+                  r"date_utc|source|version|memory.*|threads|peak.*|stage_share_of_design_evaluation)$")
 
 
 def shipped_cases():
