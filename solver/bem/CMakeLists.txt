@@ -4,8 +4,12 @@
 add_library(hf_bem
   body_meshes.cpp
   closed_body.cpp
+  dense_lu.cpp
+  forces.cpp
   influence.cpp
   kernels.cpp
+  morino_operator.cpp
+  pressure_kutta.cpp
   propeller_influence.cpp
   steady_solver.cpp
   surface_velocity.cpp

@@ -6,12 +6,15 @@
 #include <cmath>
 #include <sstream>
 
+#include "solver/bem/eigen_threads.hpp"
+#include "solver/bem/forces.hpp"
+#include "solver/bem/morino_operator.hpp"
+#include "solver/bem/pressure_kutta.hpp"
 #include "solver/bem/surface_velocity.hpp"
 
 namespace hf {
 
 namespace {
-
 
 double Seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -43,27 +46,15 @@ SteadyLiftingSolver::SteadyLiftingSolver(const PanelMesh& mesh) : mesh_(&mesh) {
   assembly_seconds_ = Seconds(t0);
   if (!status_.ok()) return;
   t0 = std::chrono::steady_clock::now();
-  const int n = layout_.size();
-  // A = 2 pi I - D (paper eq. 21), built in place of the dipole matrix's copy; single-threaded LU
-  // (docs/conventions.md 9.7).
-  const int threads = Eigen::nbThreads();
-  Eigen::setNbThreads(1);
+  // A = 2 pi I - D (paper eq. 21) and C = A^-1 W on one Eigen thread (docs/conventions.md 9.7).
+  status_ = FactorMorinoOperator(matrices_.dipole, &lu_);
+  if (!status_.ok()) return;
   {
-    Eigen::MatrixXd a = -matrices_.dipole;
-    a.diagonal().array() += 2 * kPi;
-    lu_.compute(a);
+    ScopedEigenSingleThread one;
+    c_ = lu_.solve(matrices_.wake);
   }
-  const Eigen::VectorXd u = lu_.matrixLU().diagonal().cwiseAbs();
-  if (!(u.minCoeff() > 1e-12 * u.maxCoeff()) || !u.allFinite()) {
-    Eigen::setNbThreads(threads);
-    status_ = Status::Make(StatusCode::kSingular, "key-blade matrix 2 pi I - D is singular");
-    return;
-  }
-  c_ = lu_.solve(matrices_.wake);
-  Eigen::setNbThreads(threads);
   factor_seconds_ = Seconds(t0);
   if (!c_.allFinite()) status_ = Status::Make(StatusCode::kNumericalError, "A^-1 W not finite");
-  (void)n;
 }
 
 void SteadyLiftingSolver::Evaluate(const Eigen::VectorXd& phi, const std::vector<Vec3>& v_in,
@@ -101,93 +92,57 @@ Status SteadyLiftingSolver::Solve(const std::vector<Vec3>& v_in, double v_ref,
     if (!v_in[u].allFinite()) return fail(Status::Make(StatusCode::kInvalidInput, "non-finite inflow"));
     f.sigma[u] = -v_in[u].dot(mesh_->panels[layout_.unknown_panel[u]].normal);
   }
-  const int threads = Eigen::nbThreads();
-  Eigen::setNbThreads(1);
-  const Eigen::VectorXd phi0 = lu_.solve(-(matrices_.source * f.sigma));
-  Eigen::setNbThreads(threads);
-  // Morino Kutta condition (paper eq. 15): (I - K C) dphi = K phi0.
-  Eigen::MatrixXd kc(ns, ns);
-  Eigen::VectorXd kphi0(ns);
-  for (int m = 0; m < ns; ++m) {
-    kc.row(m) = c_.row(layout_.te_back[m]) - c_.row(layout_.te_face[m]);
-    kphi0[m] = phi0[layout_.te_back[m]] - phi0[layout_.te_face[m]];
+  Eigen::VectorXd phi0;
+  {
+    ScopedEigenSingleThread one;
+    phi0 = lu_.solve(-(matrices_.source * f.sigma));
   }
-  const Eigen::MatrixXd lhs = Eigen::MatrixXd::Identity(ns, ns) - kc;
-  Eigen::FullPivLU<Eigen::MatrixXd> small(lhs);
-  if (!small.isInvertible())
-    return fail(Status::Make(StatusCode::kSingular, "Morino Kutta system I - K C is singular"));
-  f.delta_phi = small.solve(kphi0);
+  // Morino Kutta condition (paper eq. 15): (I - K C) dphi = K phi0.
+  MorinoKutta morino(Pivoting::kFull);
+  Status st = morino.Factor(layout_, c_);
+  if (!st.ok()) return fail(st);
+  f.delta_phi = morino.Solve(phi0);
   f.phi = phi0 + c_ * f.delta_phi;
-  Status st;
   Evaluate(f.phi, v_in, v_ref, &f, &st);
   if (!st.ok()) return fail(st);
 
   if (options.kutta == KuttaCondition::kPressure && ns > 0) {
+    // Pressure Kutta condition (pressure_kutta.hpp): a new Jacobian at every iteration.
+    PressureKuttaOptions ko;
+    ko.tolerance = options.kutta_tolerance;
+    ko.max_iterations = options.kutta_max_iterations;
+    ko.refresh_ratio = 0.0;
+    ko.perturbation_floor = 1e-6 * v_ref;
+    ko.pivoting = Pivoting::kFull;
     SteadyFlow trial;
-    int it = 0;
-    while (f.kutta_residual >= options.kutta_tolerance && it < options.kutta_max_iterations) {
-      ++it;
-      // Jacobian J_mk = dR_m / d dphi_k by forward perturbation (phi + h C_k: no new solve).
-      const double h = 1e-7 * std::max(f.delta_phi.cwiseAbs().maxCoeff(), 1e-6 * v_ref);
-      Eigen::MatrixXd jac(ns, ns);
-      for (int k = 0; k < ns; ++k) {
-        Evaluate(f.phi + h * c_.col(k), v_in, v_ref, &trial, &st);
-        if (!st.ok()) return fail(st);
-        jac.col(k) = (trial.te_cp_jump - f.te_cp_jump) / h;
-      }
-      Eigen::FullPivLU<Eigen::MatrixXd> jlu(jac);
-      if (!jlu.isInvertible())
-        return fail(Status::Make(StatusCode::kSingular, "pressure-Kutta Jacobian is singular"));
-      const Eigen::VectorXd step = jlu.solve(f.te_cp_jump);
-      if (!step.allFinite())
-        return fail(Status::Make(StatusCode::kNumericalError, "non-finite pressure-Kutta step"));
-      // Step halving while the residual grows.
-      double lambda = 1.0;
-      bool accepted = false;
-      for (int half = 0; half < 8 && !accepted; ++half, lambda *= 0.5) {
-        const Eigen::VectorXd dphi = f.delta_phi - lambda * step;
-        const Eigen::VectorXd phi = phi0 + c_ * dphi;
-        Evaluate(phi, v_in, v_ref, &trial, &st);
-        if (st.ok() && trial.kutta_residual < f.kutta_residual) {
-          f.delta_phi = dphi;
-          f.phi = phi;
-          f.velocity = trial.velocity;
-          f.cp = trial.cp;
-          f.te_cp_jump = trial.te_cp_jump;
-          f.kutta_residual = trial.kutta_residual;
-          accepted = true;
-        }
-      }
-      if (!accepted) break;
-    }
-    f.kutta_iterations = it;
-    if (f.kutta_residual >= options.kutta_tolerance) {
-      std::ostringstream os;
-      os << "pressure Kutta condition not met: max |dCp_TE| = " << f.kutta_residual << " after " << it
-         << " Newton iterations (tolerance " << options.kutta_tolerance << ")";
-      f.status = Status::Make(StatusCode::kNotConverged, os.str());
-    }
+    const KuttaFlow te_flow{[&](const Eigen::VectorXd& phi, Eigen::VectorXd* jump) {
+                           Status s;
+                           Evaluate(phi, v_in, v_ref, &trial, &s);
+                           *jump = trial.te_cp_jump;
+                           return s;
+                         },
+                         [&] {
+                           std::swap(f.velocity, trial.velocity);
+                           std::swap(f.cp, trial.cp);
+                         }};
+    KuttaIterate x{f.delta_phi, f.phi, f.te_cp_jump, f.kutta_residual};
+    st = PressureKutta(c_, ko).Iterate(phi0, te_flow, &x, &f.kutta_iterations);
+    f.delta_phi = std::move(x.delta_phi);
+    f.phi = std::move(x.phi);
+    f.te_cp_jump = std::move(x.jump);
+    f.kutta_residual = x.residual;
+    if (st.code == StatusCode::kNotConverged) f.status = st;
+    else if (!st.ok()) return fail(st);
   }
 
-  // Forces on the key blade's surface panels: -(p - p0) S n (paper eq. 11, per panel) + friction.
-  const double q_ref = 0.5 * options.rho * v_ref * v_ref;
-  f.panel_force_pressure.assign(n, Vec3::Zero());
-  f.panel_force_friction.assign(n, Vec3::Zero());
-  for (int u = 0; u < n; ++u) {
-    const Panel& p = mesh_->panels[layout_.unknown_panel[u]];
-    if (p.kind != PanelKind::kBlade) continue;
-    const Vec3 fp = -q_ref * f.cp[u] * p.area * p.normal;
-    const Vec3& q = f.velocity[u];
-    const double qn = q.norm();
-    const Vec3 ff = qn > 0 ? Vec3(0.5 * options.rho * options.friction_coefficient * qn * p.area * q)
-                           : Vec3::Zero();
-    f.panel_force_pressure[u] = fp;
-    f.panel_force_friction[u] = ff;
-    f.force_inviscid += fp;
-    f.moment_inviscid += p.centroid.cross(fp);
-    f.force_viscous += fp + ff;
-    f.moment_viscous += p.centroid.cross(fp + ff);
-  }
+  // Forces on the key blade's surface panels (forces.hpp).
+  const BladeForces sums = IntegrateBladeForces(*mesh_, layout_, f.cp, f.velocity, 0.5 * options.rho * v_ref * v_ref,
+                                                options.rho, options.friction_coefficient, &f.panel_force_pressure,
+                                                &f.panel_force_friction);
+  f.force_inviscid = sums.force_inviscid;
+  f.moment_inviscid = sums.moment_inviscid;
+  f.force_viscous = sums.force_viscous;
+  f.moment_viscous = sums.moment_viscous;
   return f.status;
 }
 

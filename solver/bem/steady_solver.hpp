@@ -7,22 +7,24 @@
 /// sigma_u = -V_in.n_u known from the kinematic condition, eq. 16):
 /// \f[ \sum_j (2\pi\delta_{ij} - D_{ij})\phi_j = -\sum_j S_{ij}\sigma_j + \sum_m W_{im}\Delta\phi_m. \f]
 /// Every wake panel of strip m carries the same jump Delta phi_m (eq. 14 with a steady TE value).
-/// A = 2 pi I - D is factored once per geometry (single-threaded partial-pivoting LU,
-/// docs/conventions.md 9.7), together with C = A^-1 W (Ns extra right-hand sides). For a given
-/// inflow, phi0 = A^-1(-S sigma) and phi(Delta phi) = phi0 + C Delta phi, so both Kutta conditions
-/// reuse the one LU:
-/// - Morino (paper eq. 15): Delta phi_m = phi(back TE panel of m) - phi(face TE panel of m)
-///   =: (K phi)_m, i.e. (I - K C) Delta phi = K phi0 (an Ns x Ns system); algebraically identical
-///   to substituting the condition into the N x N system (Woodbury).
+/// A = 2 pi I - D is factored once per geometry (FactorMorinoOperator, morino_operator.hpp:
+/// single-threaded partial-pivoting LU, docs/conventions.md 9.7), together with C = A^-1 W (Ns
+/// extra right-hand sides). For a given inflow, phi0 = A^-1(-S sigma) and phi(Delta phi) = phi0 +
+/// C Delta phi, so both Kutta conditions reuse the one LU:
+/// - Morino (paper eq. 15; MorinoKutta, morino_operator.hpp): Delta phi_m = phi(back TE panel of m)
+///   - phi(face TE panel of m) =: (K phi)_m, i.e. (I - K C) Delta phi = K phi0 (an Ns x Ns system,
+///   full pivoting); algebraically identical to substituting the condition into the N x N system
+///   (Woodbury).
 /// - Iterative pressure Kutta (docs/theory.md 2.5, Kinnas & Hsin 1992; the default, where the
-///   paper states Morino's eq. 15): Newton on
+///   paper states Morino's eq. 15; PressureKutta, pressure_kutta.hpp): Newton on
 ///   R_m = C_p(back TE panel) - C_p(face TE panel), Jacobian by perturbing each Delta phi_n (cheap:
-///   phi + h C_n, no new solve), started from the Morino solution, with step halving when the
-///   residual grows; stops at max |R_m| < tolerance, else kNotConverged (last finite iterate kept).
+///   phi + h C_n, no new solve), recomputed at every iteration and factored with full pivoting,
+///   started from the Morino solution, with a halving line search; stops at max |R_m| <
+///   tolerance, else kNotConverged (last finite iterate kept).
 /// Pressure (docs/theory.md 2.7; paper eq. 8 without dphi/dt, the steady form of eq. 5; no
 /// hydrostatic term): C_p = (|V_in|^2 - |q|^2) / V_ref^2, p - p0 = rho V_ref^2 C_p / 2,
-/// V_ref = n D for a propeller (C_p on n^2 D^2). Forces (docs/theory.md 2.8; the panel-wise
-/// resultant of paper eq. 11, plus a friction term the inviscid paper does not have):
+/// V_ref = n D for a propeller (C_p on n^2 D^2). Forces (docs/theory.md 2.8, forces.hpp; the
+/// panel-wise resultant of paper eq. 11, plus a friction term the inviscid paper does not have):
 /// F_i = -(p_i - p0) S_i n_i + (rho/2) C_f |q_i|^2 S_i q_i/|q_i| on the key blade's surface panels
 /// (caps left out: their normals are radial for a propeller, and they are a few thin panels),
 /// moments about the origin.

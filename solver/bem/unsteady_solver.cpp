@@ -4,9 +4,13 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <sstream>
 
 #include "solver/bem/eigen_threads.hpp"
+#include "solver/bem/forces.hpp"
+#include "solver/bem/morino_operator.hpp"
+#include "solver/bem/pressure_kutta.hpp"
 #include "solver/bem/surface_velocity.hpp"
 
 namespace hf {
@@ -115,25 +119,248 @@ UnsteadyPropellerSolver::UnsteadyPropellerSolver(const PanelMesh& mesh, double d
     if (!status_.ok()) return;
     wake_ = std::move(m.wake);
   }
-  ScopedEigenSingleThread one;
-  {
-    Eigen::MatrixXd a = -dipole_[0];
-    a.diagonal().array() += 2 * kPi;
-    lu_.compute(a);
-  }
+  status_ = FactorMorinoOperator(dipole_[0], &lu_);
   dipole_[0].resize(0, 0);
-  const Eigen::VectorXd u = lu_.matrixLU().diagonal().cwiseAbs();
-  if (!(u.minCoeff() > 1e-12 * u.maxCoeff()) || !u.allFinite()) {
-    status_ = Status::Make(StatusCode::kSingular, "unsteady: key-blade matrix 2 pi I - D is singular");
+  if (!status_.ok()) {
+    status_.message = "unsteady: " + status_.message;
     return;
   }
+  ScopedEigenSingleThread one;
   Eigen::MatrixXd w0(n, ns);
   for (int m = 0; m < ns; ++m) w0.col(m) = wake_.col(m * nrev_);
   cw_ = lu_.solve(w0);
   setup_seconds_ = Seconds(t0);
 }
 
-UnsteadyResult UnsteadyPropellerSolver::Solve(double J, const WakeField& wakef) const {
+/// One Solve: inflow, histories and time stepping at one advance ratio in one wake
+/// (docs/theory.md 3.2-3.8). Works on the solver's matrices; Eigen single-threaded by the caller.
+class UnsteadyPropellerSolver::Run {
+ public:
+  Run(const UnsteadyPropellerSolver& solver, double J);
+  /// Inflow (paper eq. 1) and sources sigma = -V_in.n (eq. 16) of every step, and the source part
+  /// of the right-hand side of eq. 20, rhs_s(:, s) = -sum_b S^b sigma(:, s - b N_b).
+  Status Inflow(const WakeField& wake);
+  /// Histories set to the steady solution in the mean inflow (docs/theory.md 3.7).
+  Status SteadyStart();
+  /// Revolutions of time steps until K_T is periodic (or max_revolutions); fills the key blade's
+  /// columns of *r; *periodic tells whether the periodicity test was met.
+  Status Revolutions(UnsteadyResult* r, bool* periodic);
+
+ private:
+  /// Flow of one trial potential at step s: surface velocity, C_p and its TE jump.
+  struct Eval {
+    Eigen::VectorXd cp, jump;
+    std::vector<Vec3> q;
+    double residual = 0;
+    Status st;
+  };
+  void Evaluate(const Eigen::VectorXd& phi, int s, Eval* e) const;
+  /// Step s (docs/theory.md 3.3-3.5): explicit right-hand side, Morino start, pressure Kutta.
+  /// Leaves the accepted flow in ev_; *phi, *gamma its potential and shed jumps.
+  Status Step(int s, Eigen::VectorXd* phi, Eigen::VectorXd* gamma, int* iterations);
+  /// Key-blade forces of step s from ev_ into row s of r->blade (and the fields when kept).
+  void Record(int s, const Eigen::VectorXd& phi, int iterations, UnsteadyResult* r) const;
+
+  const UnsteadyPropellerSolver& u_;
+  const int n_, ns_, N_;
+  const double rps_ = 10.0, omega_, vref_, dtheta_, dt_, psi0_, vn2_;
+  std::vector<std::vector<Vec3>> vin_;
+  Eigen::MatrixXd rhs_s_;
+  std::vector<Eigen::VectorXd> phi_h_;  ///< phi of the last N steps
+  Eigen::MatrixXd gamma_h_;             ///< shed jumps of the last N steps, Ns x N
+  Eigen::VectorXd hist_;                ///< the wake's explicit jumps, column m N + d
+  MorinoKutta morino_;
+  PressureKutta kutta_;                 ///< Jacobian kept from step to step
+  Eval ev_, trial_;
+};
+
+namespace {
+
+PressureKuttaOptions UnsteadyKuttaOptions(const SteadyOptions& bem, double vref, double diameter) {
+  PressureKuttaOptions ko;
+  ko.tolerance = bem.kutta_tolerance;
+  ko.max_iterations = bem.kutta_max_iterations;
+  ko.refresh_ratio = 0.5;
+  ko.perturbation_floor = 1e-6 * vref * diameter;
+  ko.pivoting = Pivoting::kPartial;
+  return ko;
+}
+
+}  // namespace
+
+UnsteadyPropellerSolver::Run::Run(const UnsteadyPropellerSolver& u, double J)
+    : u_(u),
+      n_(u.layout_.size()),
+      ns_(u.layout_.strips()),
+      N_(u.nrev_),
+      omega_(2 * kPi * rps_),
+      vref_(J * rps_ * u.diameter_),
+      dtheta_(u.o_.step_deg * kPi / 180.0),
+      dt_(dtheta_ / omega_),
+      psi0_(u.o_.start_angle_deg * kPi / 180.0),
+      vn2_(rps_ * u.diameter_ * rps_ * u.diameter_),
+      phi_h_(N_),
+      gamma_h_(ns_, N_),
+      hist_(ns_ * N_),
+      morino_(Pivoting::kPartial),
+      kutta_(u.cw_, UnsteadyKuttaOptions(u.o_.bem, vref_, u.diameter_)) {}
+
+Status UnsteadyPropellerSolver::Run::Inflow(const WakeField& wake) {
+  const double radius = 0.5 * u_.diameter_;
+  const Vec3 big_omega(-omega_, 0, 0);
+  vin_.assign(N_, std::vector<Vec3>(n_));
+  Eigen::MatrixXd sigma(n_, N_);
+  for (int s = 0; s < N_; ++s) {
+    const double psi = psi0_ + s * dtheta_;
+    for (int u = 0; u < n_; ++u) {
+      const Vec3& x = u_.points_[u];
+      vin_[s][u] = wake.BladeFrameVelocity(x, psi, radius, vref_) - big_omega.cross(x);
+      sigma(u, s) = -vin_[s][u].dot(u_.mesh_->panels[u_.layout_.unknown_panel[u]].normal);
+    }
+  }
+  if (!sigma.allFinite()) return Status::Make(StatusCode::kInvalidInput, "unsteady: non-finite inflow");
+  rhs_s_ = Eigen::MatrixXd::Zero(n_, N_);
+  for (int b = 0; b < u_.z_; ++b) {
+    Eigen::MatrixXd shifted(n_, N_);
+    for (int s = 0; s < N_; ++s) shifted.col(s) = sigma.col(Mod(s - b * u_.nb_, N_));
+    rhs_s_.noalias() -= u_.source_[b] * shifted;
+  }
+  return Status::Ok();
+}
+
+Status UnsteadyPropellerSolver::Run::SteadyStart() {
+  // Folded matrices: (A0 - sum_{b>=1} D^b) phi = rhs_mean + W_fold gamma, multiplied by A0^-1:
+  // (I - A0^-1 sum D^b) phi = ...; Morino Kutta condition on the folded wake response.
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n_, n_);
+  for (int b = 1; b < u_.z_; ++b) a -= u_.dipole_[b];
+  Eigen::MatrixXd w_fold = Eigen::MatrixXd::Zero(n_, ns_);
+  for (int m = 0; m < ns_; ++m)
+    for (int d = 0; d < N_; ++d) w_fold.col(m) += u_.wake_.col(m * N_ + d);
+  Eigen::MatrixXd lhs = u_.lu_.solve(a);
+  lhs.diagonal().array() += 1.0;
+  const Eigen::PartialPivLU<Eigen::MatrixXd> steady(lhs);
+  const Eigen::VectorXd phi0 = steady.solve(u_.lu_.solve(Eigen::VectorXd(rhs_s_.rowwise().mean())));
+  const Eigen::MatrixXd cws = steady.solve(u_.lu_.solve(w_fold));
+  MorinoKutta morino(Pivoting::kPartial);
+  Status st = morino.Factor(u_.layout_, cws);
+  if (!st.ok()) return Status::Make(st.code, "unsteady start: " + st.message);
+  const Eigen::VectorXd g = morino.Solve(phi0);
+  const Eigen::VectorXd phi = phi0 + cws * g;
+  for (int s = 0; s < N_; ++s) {
+    phi_h_[s] = phi;
+    gamma_h_.col(s) = g;
+  }
+  // The Morino Kutta operator of the time steps (d = 0 wake columns, implicit).
+  st = morino_.Factor(u_.layout_, u_.cw_);
+  if (!st.ok()) return Status::Make(st.code, "unsteady: " + st.message);
+  return Status::Ok();
+}
+
+void UnsteadyPropellerSolver::Run::Evaluate(const Eigen::VectorXd& phi, int s, Eval* e) const {
+  const KeyBladeLayout& layout = u_.layout_;
+  e->st = SurfaceVelocity(*u_.mesh_, layout, phi, vin_[s], &e->q);
+  // Bernoulli in the blade frame (paper eq. 8), dphi/dt by second-order backward differences.
+  const Eigen::VectorXd dphidt = (3 * phi - 4 * phi_h_[Mod(s - 1, N_)] + phi_h_[Mod(s - 2, N_)]) / (2 * dt_);
+  e->cp.resize(n_);
+  for (int u = 0; u < n_; ++u) e->cp[u] = (vin_[s][u].squaredNorm() - e->q[u].squaredNorm() - 2 * dphidt[u]) / vn2_;
+  e->jump.resize(ns_);
+  for (int m = 0; m < ns_; ++m) e->jump[m] = e->cp[layout.te_back[m]] - e->cp[layout.te_face[m]];
+  e->residual = ns_ ? e->jump.cwiseAbs().maxCoeff() : 0.0;
+}
+
+Status UnsteadyPropellerSolver::Run::Step(int s, Eigen::VectorXd* phi, Eigen::VectorXd* gamma, int* iterations) {
+  // Explicit right-hand side of paper eq. 20: sources, other blades, older wake (the jumps shed
+  // earlier, convected along the wake as in eq. 14).
+  Eigen::VectorXd rhs = rhs_s_.col(s);
+  for (int b = 1; b < u_.z_; ++b) rhs.noalias() += u_.dipole_[b] * phi_h_[Mod(s - b * u_.nb_, N_)];
+  for (int m = 0; m < ns_; ++m) {
+    hist_[m * N_] = 0.0;
+    for (int d = 1; d < N_; ++d) hist_[m * N_ + d] = gamma_h_(m, Mod(s - d, N_));
+  }
+  rhs.noalias() += u_.wake_ * hist_;
+  const Eigen::VectorXd phi0 = u_.lu_.solve(rhs);
+  *gamma = morino_.Solve(phi0);
+  *phi = phi0 + u_.cw_ * *gamma;
+  Evaluate(*phi, s, &ev_);
+  *iterations = 0;
+  if (!ev_.st.ok()) return ev_.st;
+  if (u_.o_.bem.kutta != KuttaCondition::kPressure || ns_ == 0) return Status::Ok();
+  // Pressure Kutta condition (pressure_kutta.hpp); not meeting the tolerance at a step is not an
+  // error here: the step's residual is reported in UnsteadyResult::kutta_residual.
+  const KuttaFlow te_flow{[&](const Eigen::VectorXd& p, Eigen::VectorXd* jump) {
+                         Evaluate(p, s, &trial_);
+                         *jump = trial_.jump;
+                         return trial_.st;
+                       },
+                       [&] { std::swap(ev_, trial_); }};
+  KuttaIterate x{*gamma, *phi, ev_.jump, ev_.residual};
+  const Status st = kutta_.Iterate(phi0, te_flow, &x, iterations);
+  *gamma = std::move(x.delta_phi);
+  *phi = std::move(x.phi);
+  if (!st.ok() && st.code != StatusCode::kNotConverged) return Status::Make(st.code, "unsteady: " + st.message);
+  return Status::Ok();
+}
+
+void UnsteadyPropellerSolver::Run::Record(int s, const Eigen::VectorXd& phi, int iterations, UnsteadyResult* r) const {
+  // Forces of the key blade (forces.hpp, blade frame), then the ship frame.
+  const SteadyOptions& bem = u_.o_.bem;
+  const bool keep = u_.o_.keep_fields;
+  std::vector<Vec3> pressure, friction;
+  const BladeForces f = IntegrateBladeForces(*u_.mesh_, u_.layout_, ev_.cp, ev_.q, 0.5 * bem.rho * vn2_, bem.rho,
+                                             bem.friction_coefficient, keep ? &pressure : nullptr,
+                                             keep ? &friction : nullptr);
+  const double f_scale = 1.0 / (bem.rho * rps_ * rps_ * std::pow(u_.diameter_, 4)), d = u_.diameter_;
+  const double psi = psi0_ + s * dtheta_;
+  const Vec3 fs = ToShipFrame(f.force_viscous, psi), ms = ToShipFrame(f.moment_viscous, psi);
+  r->angle_deg[s] = psi * 180.0 / kPi;
+  r->blade.row(s) << fs.x() * f_scale, fs.y() * f_scale, fs.z() * f_scale, ms.x() * f_scale / d,
+      ms.y() * f_scale / d, ms.z() * f_scale / d;
+  r->kutta_residual[s] = ev_.residual;
+  r->kutta_iterations[s] = iterations;
+  if (keep) {
+    for (int u = 0; u < n_; ++u) pressure[u] += friction[u];
+    r->phi[s] = phi;
+    r->cp[s] = ev_.cp;
+    r->panel_force[s] = std::move(pressure);
+  }
+}
+
+Status UnsteadyPropellerSolver::Run::Revolutions(UnsteadyResult* r, bool* periodic) {
+  r->angle_deg.resize(N_);
+  r->blade.resize(N_, 6);
+  r->kutta_residual.resize(N_);
+  r->kutta_iterations.resize(N_);
+  if (u_.o_.keep_fields) {
+    r->phi.resize(N_);
+    r->cp.resize(N_);
+    r->panel_force.resize(N_);
+  }
+  Eigen::VectorXd kt_prev = Eigen::VectorXd::Constant(N_, std::numeric_limits<double>::quiet_NaN());
+  Eigen::VectorXd phi, gamma;
+  *periodic = false;
+  for (int rev = 0; rev < u_.o_.max_revolutions && !*periodic; ++rev) {
+    for (int s = 0; s < N_; ++s) {
+      ++r->total_steps;
+      int iterations = 0;
+      const Status st = Step(s, &phi, &gamma, &iterations);
+      if (!st.ok()) return st;
+      Record(s, phi, iterations, r);
+      phi_h_[s] = phi;
+      gamma_h_.col(s) = gamma;
+    }
+    r->revolutions = rev + 1;
+    const Eigen::VectorXd kt = -r->blade.col(0);
+    if (rev > 0) {
+      const double change = (kt - kt_prev).cwiseAbs().maxCoeff();
+      r->revolution_change.push_back(change);
+      *periodic = rev + 1 >= u_.o_.min_revolutions && change < u_.o_.periodic_tolerance;
+    }
+    kt_prev = kt;
+  }
+  return Status::Ok();
+}
+
+UnsteadyResult UnsteadyPropellerSolver::Solve(double J, const WakeField& wake) const {
   UnsteadyResult r;
   if (!status_.ok()) {
     r.status = status_;
@@ -145,209 +372,15 @@ UnsteadyResult UnsteadyPropellerSolver::Solve(double J, const WakeField& wakef) 
   }
   const auto t0 = std::chrono::steady_clock::now();
   ScopedEigenSingleThread one;
-  const int n = layout_.size(), ns = layout_.strips(), N = nrev_;
-  const double rps = 10.0, omega = 2 * kPi * rps, vref = J * rps * diameter_, radius = 0.5 * diameter_;
-  const double dtheta = o_.step_deg * kPi / 180.0, dt = dtheta / omega, psi0 = o_.start_angle_deg * kPi / 180.0;
-  const double vn2 = rps * diameter_ * rps * diameter_;
-  const Vec3 big_omega(-omega, 0, 0);
+  const int N = nrev_;
   r.steps_per_revolution = N;
   r.blades = z_;
-
-  // Inflow (paper eq. 1) and sources sigma = -V_in.n (eq. 16) of every step.
-  std::vector<std::vector<Vec3>> vin(N, std::vector<Vec3>(n));
-  Eigen::MatrixXd sigma(n, N);
-  for (int s = 0; s < N; ++s) {
-    const double psi = psi0 + s * dtheta;
-    for (int u = 0; u < n; ++u) {
-      const Vec3& x = points_[u];
-      vin[s][u] = wakef.BladeFrameVelocity(x, psi, radius, vref) - big_omega.cross(x);
-      sigma(u, s) = -vin[s][u].dot(mesh_->panels[layout_.unknown_panel[u]].normal);
-    }
-  }
-  if (!sigma.allFinite()) {
-    r.status = Status::Make(StatusCode::kInvalidInput, "unsteady: non-finite inflow");
-    return r;
-  }
-  // Source part of the right-hand side of paper eq. 20,
-  // rhs_s(:, s) = -sum_b S^b sigma(:, s - b N_b).
-  Eigen::MatrixXd rhs_s = Eigen::MatrixXd::Zero(n, N);
-  for (int b = 0; b < z_; ++b) {
-    Eigen::MatrixXd shifted(n, N);
-    for (int s = 0; s < N; ++s) shifted.col(s) = sigma.col(Mod(s - b * nb_, N));
-    rhs_s.noalias() -= source_[b] * shifted;
-  }
-
-  // Kutta evaluation at step s for potential phi with history phi(s-1), phi(s-2).
-  std::vector<Eigen::VectorXd> phi_h(N), cp_h(N);
-  Eigen::MatrixXd gamma_h(ns, N);
-  struct Eval {
-    Eigen::VectorXd cp, jump;
-    std::vector<Vec3> q;
-    double residual = 0;
-    Status st;
-  };
-  auto evaluate = [&](const Eigen::VectorXd& phi, int s, Eval* e) {
-    e->st = SurfaceVelocity(*mesh_, layout_, phi, vin[s], &e->q);
-    // Bernoulli in the blade frame (paper eq. 8), dphi/dt by second-order backward differences.
-    const Eigen::VectorXd dphidt = (3 * phi - 4 * phi_h[Mod(s - 1, N)] + phi_h[Mod(s - 2, N)]) / (2 * dt);
-    e->cp.resize(n);
-    for (int u = 0; u < n; ++u) e->cp[u] = (vin[s][u].squaredNorm() - e->q[u].squaredNorm() - 2 * dphidt[u]) / vn2;
-    e->jump.resize(ns);
-    for (int m = 0; m < ns; ++m) e->jump[m] = e->cp[layout_.te_back[m]] - e->cp[layout_.te_face[m]];
-    e->residual = ns ? e->jump.cwiseAbs().maxCoeff() : 0.0;
-  };
-
-  // Morino Kutta condition (paper eq. 15): operator (I - K C_w) and the TE difference K.
-  Eigen::MatrixXd kc(ns, ns);
-  for (int m = 0; m < ns; ++m) kc.row(m) = cw_.row(layout_.te_back[m]) - cw_.row(layout_.te_face[m]);
-  const Eigen::PartialPivLU<Eigen::MatrixXd> morino(Eigen::MatrixXd::Identity(ns, ns) - kc);
-  auto te_diff = [&](const Eigen::VectorXd& phi) {
-    Eigen::VectorXd k(ns);
-    for (int m = 0; m < ns; ++m) k[m] = phi[layout_.te_back[m]] - phi[layout_.te_face[m]];
-    return k;
-  };
-
-  // Steady start in the mean inflow: folded matrices, Morino Kutta.
-  {
-    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
-    for (int b = 1; b < z_; ++b) a -= dipole_[b];
-    Eigen::MatrixXd w_fold = Eigen::MatrixXd::Zero(n, ns);
-    for (int m = 0; m < ns; ++m)
-      for (int d = 0; d < N; ++d) w_fold.col(m) += wake_.col(m * N + d);
-    // (A0 - sum_{b>=1} D^b) phi = rhs_mean + W_fold gamma; with A0^-1: (I - A0^-1 sum D^b) phi = ...
-    Eigen::MatrixXd lhs = lu_.solve(a);
-    lhs.diagonal().array() += 1.0;
-    const Eigen::PartialPivLU<Eigen::MatrixXd> steady(lhs);
-    const Eigen::VectorXd phi0 = steady.solve(lu_.solve(Eigen::VectorXd(rhs_s.rowwise().mean())));
-    const Eigen::MatrixXd cws = steady.solve(lu_.solve(w_fold));
-    Eigen::MatrixXd kcs(ns, ns);
-    for (int m = 0; m < ns; ++m) kcs.row(m) = cws.row(layout_.te_back[m]) - cws.row(layout_.te_face[m]);
-    const Eigen::VectorXd g = Eigen::PartialPivLU<Eigen::MatrixXd>(Eigen::MatrixXd::Identity(ns, ns) - kcs).solve(te_diff(phi0));
-    const Eigen::VectorXd phi = phi0 + cws * g;
-    for (int s = 0; s < N; ++s) {
-      phi_h[s] = phi;
-      gamma_h.col(s) = g;
-    }
-  }
-
-  // Time stepping.
-  const double f_scale = 1.0 / (o_.bem.rho * rps * rps * std::pow(diameter_, 4));
-  const double q_ref = 0.5 * o_.bem.rho * vn2;
-  r.angle_deg.resize(N);
-  r.blade.resize(N, 6);
-  r.kutta_residual.resize(N);
-  r.kutta_iterations.resize(N);
-  if (o_.keep_fields) {
-    r.phi.resize(N);
-    r.cp.resize(N);
-    r.panel_force.resize(N);
-  }
-  Eigen::VectorXd kt_prev = Eigen::VectorXd::Constant(N, std::numeric_limits<double>::quiet_NaN());
-  Eigen::MatrixXd jac;  // pressure-Kutta Jacobian d jump / d gamma (kept between steps)
-  Eigen::PartialPivLU<Eigen::MatrixXd> jac_lu;
-  Eigen::VectorXd hist(ns * N);
-  Eval ev, trial;
+  Run run(*this, J);
   bool periodic = false;
-  for (int rev = 0; rev < o_.max_revolutions && !periodic; ++rev) {
-    for (int s = 0; s < N; ++s) {
-      ++r.total_steps;
-      // Explicit right-hand side of paper eq. 20: sources, other blades, older wake (the jumps
-      // shed earlier, convected along the wake as in eq. 14).
-      Eigen::VectorXd rhs = rhs_s.col(s);
-      for (int b = 1; b < z_; ++b) rhs.noalias() += dipole_[b] * phi_h[Mod(s - b * nb_, N)];
-      for (int m = 0; m < ns; ++m) {
-        hist[m * N] = 0.0;
-        for (int d = 1; d < N; ++d) hist[m * N + d] = gamma_h(m, Mod(s - d, N));
-      }
-      rhs.noalias() += wake_ * hist;
-      const Eigen::VectorXd phi0 = lu_.solve(rhs);
-      Eigen::VectorXd gamma = morino.solve(te_diff(phi0));
-      Eigen::VectorXd phi = phi0 + cw_ * gamma;
-      evaluate(phi, s, &ev);
-      if (!ev.st.ok()) {
-        r.status = ev.st;
-        return r;
-      }
-      int it = 0;
-      if (o_.bem.kutta == KuttaCondition::kPressure && ns > 0) {
-        // Newton with the Jacobian of an earlier step, refreshed (by perturbation) when a step
-        // fails or the residual falls by less than half.
-        bool refresh = jac.size() == 0, fresh = false;
-        while (ev.residual >= o_.bem.kutta_tolerance && it < o_.bem.kutta_max_iterations) {
-          ++it;
-          if (refresh) {
-            const double h = 1e-7 * std::max(gamma.cwiseAbs().maxCoeff(), 1e-6 * vref * diameter_);
-            jac.resize(ns, ns);
-            for (int k = 0; k < ns; ++k) {
-              evaluate(phi + h * cw_.col(k), s, &trial);
-              jac.col(k) = (trial.jump - ev.jump) / h;
-            }
-            jac_lu.compute(jac);
-            refresh = false;
-            fresh = true;
-          }
-          const Eigen::VectorXd step = jac_lu.solve(ev.jump);
-          bool accepted = false;
-          double lambda = 1.0;
-          for (int half = 0; half < 6 && !accepted && step.allFinite(); ++half, lambda *= 0.5) {
-            const Eigen::VectorXd g2 = gamma - lambda * step;
-            const Eigen::VectorXd p2 = phi0 + cw_ * g2;
-            evaluate(p2, s, &trial);
-            if (trial.st.ok() && trial.residual < ev.residual) {
-              accepted = true;
-              refresh = trial.residual > 0.5 * ev.residual;
-              fresh = false;
-              gamma = g2;
-              phi = p2;
-              std::swap(ev, trial);
-            }
-          }
-          if (!accepted) {
-            if (fresh) break;  // even a fresh Jacobian gives no descent
-            refresh = true;
-          }
-        }
-      }
-      // Forces of the key blade (blade frame; paper eq. 11 per panel, plus friction), then the
-      // ship frame.
-      Vec3 f = Vec3::Zero(), mo = Vec3::Zero();
-      std::vector<Vec3> pf;
-      if (o_.keep_fields) pf.assign(n, Vec3::Zero());
-      for (int u = 0; u < n; ++u) {
-        const Panel& p = mesh_->panels[layout_.unknown_panel[u]];
-        if (p.kind != PanelKind::kBlade) continue;
-        const Vec3& q = ev.q[u];
-        const double qn = q.norm();
-        const Vec3 fu = -q_ref * ev.cp[u] * p.area * p.normal +
-                        (qn > 0 ? Vec3(0.5 * o_.bem.rho * o_.bem.friction_coefficient * qn * p.area * q) : Vec3::Zero());
-        f += fu;
-        mo += p.centroid.cross(fu);
-        if (o_.keep_fields) pf[u] = fu;
-      }
-      const double psi = psi0 + s * dtheta;
-      const Vec3 fs = ToShipFrame(f, psi), ms = ToShipFrame(mo, psi);
-      r.angle_deg[s] = psi * 180.0 / kPi;
-      r.blade.row(s) << fs.x() * f_scale, fs.y() * f_scale, fs.z() * f_scale, ms.x() * f_scale / diameter_,
-          ms.y() * f_scale / diameter_, ms.z() * f_scale / diameter_;
-      r.kutta_residual[s] = ev.residual;
-      r.kutta_iterations[s] = it;
-      if (o_.keep_fields) {
-        r.phi[s] = phi;
-        r.cp[s] = ev.cp;
-        r.panel_force[s] = std::move(pf);
-      }
-      phi_h[s] = phi;
-      gamma_h.col(s) = gamma;
-    }
-    r.revolutions = rev + 1;
-    const Eigen::VectorXd kt = -r.blade.col(0);
-    if (rev > 0) {
-      const double change = (kt - kt_prev).cwiseAbs().maxCoeff();
-      r.revolution_change.push_back(change);
-      periodic = rev + 1 >= o_.min_revolutions && change < o_.periodic_tolerance;
-    }
-    kt_prev = kt;
-  }
+  r.status = run.Inflow(wake);
+  if (r.status.ok()) r.status = run.SteadyStart();
+  if (r.status.ok()) r.status = run.Revolutions(&r, &periodic);
+  if (!r.status.ok()) return r;
   // Bearing forces: blade b at step s carries the key blade's ship-frame load of step s - b N_b.
   r.total = Eigen::MatrixXd::Zero(N, 6);
   for (int s = 0; s < N; ++s)

@@ -23,13 +23,14 @@
 /// it: "the first revolution takes the steady solution") and repeats revolutions until the key
 /// blade's K_T changes by less than periodic_tolerance at every step between two revolutions.
 ///
-/// Kutta condition at every step: Morino (paper eq. 15: Delta phi = phi(back TE) - phi(face TE))
-/// or the iterative pressure Kutta condition (Newton on the TE pressure jump, Jacobian by
-/// perturbation, kept from step to step and refreshed when the residual stops falling). Pressure
+/// Kutta condition at every step: Morino (paper eq. 15: Delta phi = phi(back TE) - phi(face TE);
+/// MorinoKutta, morino_operator.hpp) or the iterative pressure Kutta condition (PressureKutta,
+/// pressure_kutta.hpp: Newton on the TE pressure jump, Jacobian by perturbation, kept from step to
+/// step and refreshed when the residual falls by less than half; partial pivoting). Pressure
 /// (Bernoulli in the blade-fixed frame, paper eq. 8, docs/theory.md 2.7, no gravity):
 /// C_p = (|V_in|^2 - |q|^2 - 2 dphi/dt) / (n D)^2, dphi/dt at a fixed blade point by second-order
 /// backward differences (3 phi^n - 4 phi^{n-1} + phi^{n-2}) / (2 dt), where the paper uses a
-/// moving least-squares recovery. Forces as the steady solver (pressure + constant-C_f
+/// moving least-squares recovery. Forces as the steady solver (forces.hpp: pressure + constant-C_f
 /// friction on the blade surface panels). The wake geometry is the steady helix of the mesh.
 ///
 /// Inflow in the blade frame (paper eq. 1): V_in = V_w(x, psi_n) - Omega x x, Omega = -omega e_x,
@@ -110,6 +111,7 @@ class UnsteadyPropellerSolver {
   UnsteadyResult Solve(double J, const WakeField& wake) const;
 
  private:
+  class Run;  ///< one Solve's histories and time steps (unsteady_solver.cpp)
   const PanelMesh* mesh_;
   double diameter_;
   UnsteadyOptions o_;
