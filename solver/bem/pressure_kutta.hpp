@@ -20,11 +20,12 @@
 /// factorisation is kept from one Iterate call to the next (the unsteady solver's time steps); a
 /// new PressureKutta starts without one.
 /// Line search: the trial steps Delta phi - lambda J^-1 R, lambda = 1, 1/2, ..., 1/128
-/// (kStepTrials = 8); the first that lowers max|R| is accepted. On the shipped cases and the BEM
-/// verification tests the full step (lambda = 1) is always accepted, so the former six trials of
-/// the unsteady solver and eight of the steady one give identical results.
-/// Per solver, the numerics it was validated with (each changes results beyond round-off, or
-/// round-off that the shipped figures amplify, dense_lu.hpp):
+/// (kStepTrials = 8); the first that lowers max|R| is accepted. On the shipped BEM cases and in the
+/// bem, coupling and optimizer tests the full step (lambda = 1) is always accepted, so the former
+/// six trials of the unsteady solver and eight of the steady one give identical results.
+/// Per solver, the numerics it was validated with, kept as parameters: the refresh policy changes
+/// the iterates whenever more than one Newton iteration is needed, the pivoting changes round-off
+/// that the shipped figures amplify (measured, dense_lu.hpp), and the floors are kept as they were:
 /// - steady (SteadyLiftingSolver::Solve): refresh_ratio 0 (a new Jacobian at every iteration; the
 ///   optimiser's 1e-8 tolerance takes several), full pivoting, perturbation_floor 1e-6 V_ref x 1 m;
 /// - unsteady (UnsteadyPropellerSolver::Run::Step): refresh_ratio 0.5 (the Jacobian of an earlier
