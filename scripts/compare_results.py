@@ -27,7 +27,7 @@ import time
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 SKIP = re.compile(r"^(wall_time_s|timings|timings_s|seconds|mean_seconds|start_evaluation_seconds|"
-                  r"[a-z]+_s|seconds_per_step|"  # per-stage timings: assembly_s, lu_s, solve_s, steps_s, ...
+                  r"[a-z]+_s|seconds_per_step|stage_share.*|"  # per-stage timings: assembly_s, lu_s, steps_s, ...
                   r"date_utc|source|version|memory.*|threads|peak.*)$")
 
 
