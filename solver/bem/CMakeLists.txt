@@ -3,8 +3,12 @@
 # 2007 eqs. 1, 8, 11, 13-16, 20-21, 25-26).
 add_library(hf_bem
   closed_body.cpp
+  dense_lu.cpp
+  forces.cpp
   influence.cpp
   kernels.cpp
+  morino_operator.cpp
+  pressure_kutta.cpp
   propeller_influence.cpp
   shaft_speed.cpp
   steady_solver.cpp
