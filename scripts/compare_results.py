@@ -12,7 +12,7 @@ two recordings number by number:
 `diff` walks both summary.json trees; every number must agree to rtol relative (with an absolute
 floor of rtol times the largest magnitude of its list or object, so that a value that is zero up
 to round-off in a vector of O(1) entries is not compared relative to itself); strings and
-booleans must be equal. Keys that record the run rather than the result (wall time, per-stage
+booleans must be equal (file paths by their last component: the checkouts differ). Keys that record the run rather than the result (wall time, per-stage
 timings and their shares, date, source path, version, memory, threads) are skipped. Exit 0 when everything agrees,
 1 otherwise, with one line per difference.
 """
@@ -82,6 +82,9 @@ def compare(a, b, path, rtol, floor, diffs):
         if not (math.isfinite(a) and math.isfinite(b)) or abs(a - b) > tol:
             rel = abs(a - b) / max(abs(a), abs(b), 1e-300)
             diffs.append(f"{path}: {a!r} vs {b!r} (relative {rel:.2e})")
+    elif isinstance(a, str) and isinstance(b, str) and "/" in a and "/" in b:
+        if pathlib.PurePath(a).name != pathlib.PurePath(b).name:  # files: where the checkout lies differs
+            diffs.append(f"{path}: {a!r} vs {b!r}")
     elif a != b:
         diffs.append(f"{path}: {a!r} vs {b!r}")
 
