@@ -1,7 +1,7 @@
 /// \file coupling_analyses.hpp
 /// \brief The coupled analyses of `hydroflex run`: hydroelastic (steady).
 ///
-/// hydroelastic: solver/coupling/propeller_hydroelastic.hpp at flow.advance_ratio and flow.rpm:
+/// hydroelastic: solver/coupling/propeller_evaluation.hpp (EvaluatePropeller) at flow.advance_ratio and flow.rpm:
 /// rigid-blade BEM, lumped added mass and damping, static response to the BEM pressure and friction
 /// (moved to the corner nodes) plus the centrifugal load, the deformed-blade iteration
 /// (coupling.deformed_iteration, until |Delta K_T| < coupling.kt_tolerance), and dry, wet (lumped)

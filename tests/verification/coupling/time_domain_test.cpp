@@ -1,4 +1,4 @@
-// Time-domain hydroelastic response (solver/coupling/time_domain.hpp, propeller_time_domain.hpp;
+// Time-domain hydroelastic response (solver/coupling/time_domain.hpp, propeller_evaluation.hpp, the time-domain stage;
 // Young (2007) eqs. 45-47, docs/validation.md C4).
 // 1. A constant load gives the static deflection at every step (periodic start, HHT keeps it).
 // 2. C4: with the DTMB 4119 blade (20 x 10 panels) in a wake with shaft orders 1-5, the stiff
