@@ -56,8 +56,9 @@ class Evaluation {
       return Fail(Status::Make(StatusCode::kInvalidInput, "propeller evaluation: the diameter and the shaft speed must be positive"));
     if (s_.deformed_iteration && !(o_.iteration.relaxation > 0 && o_.iteration.relaxation <= 1))
       return Fail(Status::Make(StatusCode::kInvalidInput, "hydroelastic: relaxation must lie in (0, 1]"));
-    if (s_.unsteady_bem && o_.wake == nullptr)
-      return Fail(Status::Make(StatusCode::kInvalidInput, "propeller evaluation: the unsteady BEM needs a wake"));
+    if ((s_.unsteady_bem || (o_.steady_in_mean_wake && s_.steady_bem)) && o_.wake == nullptr)
+      return Fail(Status::Make(StatusCode::kInvalidInput,
+                               "propeller evaluation: the unsteady BEM and the steady flow in the mean wake need a wake"));
     Status st;
     if (s_.unsteady_bem && !(st = UnsteadyBem()).ok()) return Fail(st);
     if ((s_.steady_bem || s_.hydro_matrices) && !(st = SteadyBem()).ok()) return Fail(st);
