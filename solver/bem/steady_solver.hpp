@@ -36,20 +36,10 @@
 
 #include "parametrization/core/status.hpp"
 #include "parametrization/meshing/panel_mesh.hpp"
+#include "solver/bem/bem_options.hpp"
 #include "solver/bem/propeller_influence.hpp"
 
 namespace hf {
-
-enum class KuttaCondition { kMorino, kPressure };
-
-/// Options of one steady solve.
-struct SteadyOptions {
-  KuttaCondition kutta = KuttaCondition::kPressure;
-  double kutta_tolerance = 1e-3;       ///< max |Delta C_p| at the TE (C_p on V_ref^2) [-]
-  int kutta_max_iterations = 20;       ///< Newton iterations of the pressure Kutta condition
-  double friction_coefficient = 0.004; ///< constant C_f of the friction correction [-]
-  double rho = 1000.0;                 ///< fluid density [kg/m^3]
-};
 
 /// Flow solution on the key blade.
 struct SteadyFlow {

@@ -52,16 +52,6 @@
 
 namespace hf {
 
-struct UnsteadyOptions {
-  double step_deg = 6.0;             ///< dtheta [deg]; 360 / (Z dtheta) must be an integer
-  double start_angle_deg = 0.0;      ///< psi_0 [deg]
-  int min_revolutions = 2;
-  int max_revolutions = 10;
-  double periodic_tolerance = 1e-5;  ///< max_n |K_T^rev(n) - K_T^(rev-1)(n)| of the key blade [-]
-  SteadyOptions bem;                 ///< Kutta condition, tolerance, friction, fluid density
-  bool keep_fields = false;          ///< keep phi, C_p and the panel forces of every step of the last revolution
-};
-
 /// One revolution of the periodic solution, step by step (index s: key blade at psi_0 + s dtheta).
 struct UnsteadyResult {
   Status status;

@@ -54,13 +54,10 @@
 #include "solver/bem/closed_body.hpp"
 #include "solver/bem/steady_solver.hpp"
 #include "solver/coupling/wetted_surface.hpp"
+#include "solver/coupling/coupling_options.hpp"
 
 namespace hf {
 
-/// Vibration-induced wake (see the file comment).
-enum class ElasticWake { kFrozen, kMorinoKutta };
-/// Convecting velocity of the damping term q . grad phi_e.
-enum class DampingVelocity { kTotal, kInflow };
 
 /// The BEM side of the coupling for one geometry.
 struct HydroelasticMatrices {
@@ -77,12 +74,6 @@ struct HydroelasticMatrices {
 /// panels are unknowns (surface.mesh_panel = 0..N-1). No damping (no mean flow).
 Status MakeStillWaterMatrices(const ClosedBodySolver& solver, WettedSurface surface, double rho,
                               HydroelasticMatrices* out);
-
-struct LiftingHydroOptions {
-  ElasticWake wake = ElasticWake::kFrozen;
-  bool damping = true;
-  DampingVelocity velocity = DampingVelocity::kTotal;
-};
 
 /// C (and QC for the damping) of the key-blade problem from the steady solver's factored matrices.
 /// \param flow the steady solution whose velocity (kTotal) or inflow v_in (kInflow) convects.

@@ -42,6 +42,7 @@
 #include "solver/bem/unsteady_solver.hpp"
 #include "parametrization/flow/wake_field.hpp"
 #include "solver/coupling/hydro_matrices.hpp"
+#include "solver/coupling/coupling_options.hpp"
 #include "solver/coupling/time_domain.hpp"
 #include "solver/coupling/wet_modes.hpp"
 #include "solver/fem/material.hpp"
@@ -49,61 +50,6 @@
 #include "solver/fem/rotation.hpp"  // RotationOptions; TrackModes for callers that follow modes
 
 namespace hf {
-
-/// Which stages to run (each brings in those it needs: a static response needs the steady BEM
-/// unless the time-domain stage gives the load; modes need the static prestress; the time-domain
-/// response needs the unsteady BEM and the matrices).
-struct EvaluationStages {
-  bool steady_bem = true;
-  bool hydro_matrices = true;
-  bool static_response = true;
-  bool deformed_iteration = false;
-  bool stresses = false;
-  bool dry_modes = false;
-  bool wet_modes = false;
-  int consistent_basis = 0;       ///< dry modes of the consistent wet problem; 0 = none
-  bool unsteady_bem = false;
-  bool time_domain = false;
-};
-
-/// Settings of the deformed-blade iteration (stage 4).
-struct DeformedIterationOptions {
-  double kt_tolerance = 1e-5;     ///< |Delta K_T| between iterations [-]
-  double relaxation = 1.0;        ///< w in (0, 1]
-  int max_iterations = 30;
-};
-
-struct PropellerEvaluationOptions {
-  EvaluationStages stages;
-  double advance_ratio = 0.833;   ///< J = V_A / (n D) [-]
-  double rpm = 0.0;               ///< n [rev/min] > 0: loads are dimensional (rho n^2 D^4 K_T)
-  double diameter = 0.0;          ///< D [m]
-  double hub_ratio = 0.2;         ///< r_h / R, for the disc-mean wake (steady_in_mean_wake)
-  SteadyOptions bem;              ///< Kutta condition, friction, fluid density (bem.rho)
-  bool repanel_wake = true;       ///< RepanelWake before the steady solves
-  /// The steady flow (loads and damping) at the disc-mean inflow J w_mean of the wake instead of J
-  /// (the time-domain response, whose loads come from the unsteady BEM).
-  bool steady_in_mean_wake = false;
-  /// Keep a steady or unsteady BEM solution whose Kutta or periodicity iteration did not converge
-  /// (status kNotConverged) and go on; otherwise it ends the evaluation.
-  bool accept_unconverged_bem = false;
-  LiftingHydroOptions hydro;      ///< elastic wake model, damping
-  bool spin_softening = true;
-  bool stress_stiffening = true;
-  /// Panel forces to nodes: element face shape functions (load_transfer.hpp) or the paper's corner
-  /// average (F_i / 4 per corner). Both conserve force and moment.
-  bool consistent_load_transfer = true;
-  DeformedIterationOptions iteration;
-  bool measure_pitch = false;     ///< measure the nose-tail pitch of one section, rigid and deformed
-  double pitch_r_over_R = 0.7;    ///< r/R of that section
-  ModalOptions modal;             ///< number of modes etc. (dry and wet)
-  UnsteadyOptions unsteady;       ///< step, revolutions, tolerance and BEM options of stage 7
-  const WakeField* wake = nullptr;  ///< the effective wake of stages 7-8 (and steady_in_mean_wake)
-  TimeDomainOptions time;         ///< HHT and periodicity of stage 8
-  /// Quadratic forms a_j = p_j^T K_eff p_j, b_j = p_j^T (M + M^Lh) p_j of these shapes (free DOFs x
-  /// k), for semi-analytic eigenvalue derivatives; null = none.
-  const Eigen::MatrixXd* shapes = nullptr;
-};
 
 /// One BEM solve of the deformed-blade iteration.
 struct HydroelasticIterate {

@@ -27,21 +27,9 @@
 
 #include "parametrization/core/status.hpp"
 #include "solver/fem/assembler.hpp"
+#include "solver/coupling/coupling_options.hpp"
 
 namespace hf {
-
-struct TimeDomainOptions {
-  double alpha = -0.05;            ///< HHT alpha (Hughes), [-1/3, 0]
-  int substeps = 1;                ///< HHT steps per BEM step, >= 1
-  int min_revolutions = 2;
-  int max_revolutions = 8;
-  double periodic_tolerance = 1e-3;  ///< max |u_tip(rev) - u_tip(rev-1)| / max(range(u_tip), 1e-6 max|u_tip|)
-  double rayleigh_mass = 0.0;      ///< C_s = a M + b K: a [1/s]
-  double rayleigh_stiffness = 0.0; ///< b [s]
-  bool harmonic_start = true;      ///< start from the frequency-domain periodic solution
-  int start_modes = 20;            ///< wet modes of the dynamic correction of the start
-  bool stresses = true;            ///< max principal stress at every step of the last revolution
-};
 
 struct TimeDomainResult {
   Status status;

@@ -1,7 +1,6 @@
 #include "studies/app/bem_analyses.hpp"
 
 #include "studies/app/plots.hpp"
-#include "studies/app/solver_options.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -68,7 +67,7 @@ Status OpenWaterAnalysis(AnalysisContext& ctx) {
   // The mesh the BEM solves on: the case's panel mesh, its wake re-panelled (docs/theory.md 2.3).
   PanelMesh repanelled;
   const PanelMesh* mesh = &ctx.meshes.panels;
-  if (c.bem.repanel_wake) {
+  if (c.evaluation.repanel_wake) {
     if (Status st = RepanelWake(ctx.meshes.panels, WakeRepanelOptions{}, &repanelled); !st.ok()) return st;
     mesh = &repanelled;
   }
@@ -76,7 +75,7 @@ Status OpenWaterAnalysis(AnalysisContext& ctx) {
   if (!solver.status().ok()) return solver.status();
   const KeyBladeLayout& layout = solver.lifting().layout();
 
-  const SteadyOptions opt = SteadyBemOptions(c);
+  const SteadyOptions& opt = c.evaluation.bem;
 
   const std::vector<double>& js = c.flow.advance_ratios;
   std::vector<OpenWaterPoint> points(js.size());
@@ -132,15 +131,15 @@ Status OpenWaterAnalysis(AnalysisContext& ctx) {
   const double n_rps = c.flow.rpm > 0 ? c.flow.rpm / 60.0 : 10.0;
   ctx.summary["points"] = jpoints;
   ctx.summary["open_water"] = {
-      {"kutta", c.bem.kutta == KuttaKind::kMorino ? "morino" : "pressure"},
-      {"kutta_tolerance", c.bem.kutta_tolerance},
-      {"kutta_max_iterations", c.bem.kutta_max_iterations},
-      {"friction_coefficient", c.bem.friction_coefficient},
-      {"density_kg_m3", c.flow.density},
+      {"kutta", ToName(c.evaluation.bem.kutta)},
+      {"kutta_tolerance", c.evaluation.bem.kutta_tolerance},
+      {"kutta_max_iterations", c.evaluation.bem.kutta_max_iterations},
+      {"friction_coefficient", c.evaluation.bem.friction_coefficient},
+      {"density_kg_m3", c.evaluation.bem.rho},
       {"diameter_m", diameter},
       {"blades", mesh->blades},
       {"hub", c.mesh.hub.enabled},
-      {"wake_repanelled", c.bem.repanel_wake},
+      {"wake_repanelled", c.evaluation.repanel_wake},
       {"wake_panels_per_strip", mesh->wake_panels_per_strip},
       {"unknowns", solver.lifting().size()},
       {"wake_strips", layout.strips()},
@@ -158,7 +157,7 @@ Status OpenWaterAnalysis(AnalysisContext& ctx) {
     std::ostringstream os;
     os << "# hydroflex " << HF_VERSION << ": open-water coefficients of case " << c.name << " ("
        << (opt.kutta == KuttaCondition::kMorino ? "Morino" : "pressure") << " Kutta, C_f = "
-       << FormatNumber(c.bem.friction_coefficient) << "); empty cells: not computed (see status)\n";
+       << FormatNumber(c.evaluation.bem.friction_coefficient) << "); empty cells: not computed (see status)\n";
     os << "J,KT,10KQ,eta,KT_inviscid,10KQ_inviscid,eta_inviscid,kutta_iterations,status\n";
     for (std::size_t i = 0; i < js.size(); ++i) {
       const OpenWaterPoint& p = points[i];
@@ -261,7 +260,7 @@ Status OpenWaterAnalysis(AnalysisContext& ctx) {
 
   ctx.out << "  open_water  : " << js.size() << " advance ratios, " << solver.lifting().size() << " unknowns, "
           << layout.strips() << " wake strips, " << (opt.kutta == KuttaCondition::kMorino ? "Morino" : "pressure")
-          << " Kutta, C_f " << FormatNumber(c.bem.friction_coefficient) << "; assembly "
+          << " Kutta, C_f " << FormatNumber(c.evaluation.bem.friction_coefficient) << "; assembly "
           << Fmt(solver.lifting().assembly_seconds(), 3) << " s, LU " << Fmt(solver.lifting().factor_seconds(), 3)
           << " s\n";
   ctx.out << "                     J        KT     10KQ      eta   KT_inv  10KQ_inv  Kutta it  status\n";

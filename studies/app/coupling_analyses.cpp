@@ -10,7 +10,6 @@
 #include "parametrization/core/finite_output.hpp"
 #include "parametrization/meshing/vtu_writer.hpp"
 #include "solver/coupling/propeller_evaluation.hpp"
-#include "studies/app/solver_options.hpp"
 #include "studies/app/plots.hpp"
 #include "studies/config/schema.hpp"
 #include "studies/app/structural_model.hpp"
@@ -28,7 +27,7 @@ Json Coefficients(const OpenWaterPoint& p) {
 /// The steady hydroelastic chain of the case: rigid BEM, matrices, static response, the
 /// deformed-blade iteration (coupling.deformed_iteration), dry, wet and consistent-wet modes.
 PropellerEvaluationOptions Options(const RunConfig& c, const ModalOptions& modal) {
-  PropellerEvaluationOptions o;
+  PropellerEvaluationOptions o = c.evaluation;
   o.stages.deformed_iteration = c.coupling.deformed_iteration;
   o.stages.dry_modes = true;
   o.stages.wet_modes = true;
@@ -37,16 +36,8 @@ PropellerEvaluationOptions Options(const RunConfig& c, const ModalOptions& modal
   o.advance_ratio = c.flow.advance_ratio;
   o.rpm = c.flow.rpm;
   o.diameter = c.propeller->diameter;
-  o.bem = SteadyBemOptions(c);
-  o.repanel_wake = c.bem.repanel_wake;
-  o.hydro = HydroOptions(c);
-  o.spin_softening = c.fem.spin_softening;
-  o.stress_stiffening = c.fem.stress_stiffening;
+  o.hub_ratio = c.propeller->hub_ratio;
   o.modal = modal;
-  o.iteration.kt_tolerance = c.coupling.kt_tolerance;
-  o.iteration.relaxation = c.coupling.relaxation;
-  o.iteration.max_iterations = c.coupling.max_iterations;
-  o.consistent_load_transfer = c.coupling.load_transfer == "consistent";
   return o;
 }
 
@@ -58,31 +49,23 @@ Status TimeDomainPart(AnalysisContext& ctx, const IsotropicMaterial& material) {
   const RunConfig& c = ctx.config;
   // Loads from the unsteady BEM on the mesher's wake (no re-panelling); damping convected by the
   // steady flow at the disc-mean inflow; the mean load prestresses.
-  PropellerEvaluationOptions o;
+  PropellerEvaluationOptions o = c.evaluation;
   o.stages.time_domain = true;
   o.advance_ratio = c.flow.advance_ratio;
   o.rpm = c.flow.rpm;
   o.diameter = c.propeller->diameter;
   o.hub_ratio = c.propeller->hub_ratio;
-  o.unsteady = UnsteadyBemOptions(c);
-  o.bem = o.unsteady.bem;
-  o.repanel_wake = false;
+  o.repanel_wake = false;  // the unsteady wake sheds one of the mesher's panels per step
   o.steady_in_mean_wake = true;
   o.accept_unconverged_bem = true;
   o.wake = c.flow.wake.get();
-  o.hydro = HydroOptions(c);
-  o.time.alpha = c.coupling.hht_alpha;
-  o.time.max_revolutions = c.coupling.time_max_revolutions;
-  o.time.periodic_tolerance = c.coupling.time_periodic_tolerance;
-  o.spin_softening = c.fem.spin_softening;
-  o.stress_stiffening = c.fem.stress_stiffening;
   o.modal.num_modes = 3;
   const PropellerEvaluation r = EvaluatePropeller(ctx.meshes.panels, ctx.meshes.solid, material, o);
   if (!r.status.ok() && r.status.code != StatusCode::kNotConverged) return r.status;
-  const int n = r.unsteady.steps_per_revolution, kmax = std::min(c.unsteady.harmonics, n / 2 - 1);
+  const int n = r.unsteady.steps_per_revolution, kmax = std::min(c.output.harmonics, n / 2 - 1);
   Json td;
   td["wake"] = c.flow.wake_file.empty() ? std::string("uniform") : c.flow.wake_file.string();
-  td["step_deg"] = c.unsteady.step_deg;
+  td["step_deg"] = c.evaluation.unsteady.step_deg;
   td["bem_revolutions"] = r.unsteady.revolutions;
   td["structure_revolutions"] = r.response.revolutions;
   td["periodic_change"] = r.response.periodic_change;
@@ -164,7 +147,7 @@ Status HydroelasticAnalysis(AnalysisContext& ctx) {
   Json& s = ctx.summary;
   const double n = c.flow.rpm / 60.0, d = c.propeller->diameter;
   s["operating_point"] = {{"J", c.flow.advance_ratio}, {"rpm", c.flow.rpm}, {"V_A_m_per_s", c.flow.advance_ratio * n * d},
-                          {"fluid_density", c.flow.density}, {"material_E_pa", c.material.youngs_modulus}};
+                          {"fluid_density", c.evaluation.bem.rho}, {"material_E_pa", c.material.youngs_modulus}};
   s["rigid"] = Coefficients(r.rigid);
   s["deformed"] = Coefficients(r.deformed);
   s["change"] = {{"KT", r.deformed.kt - r.rigid.kt},

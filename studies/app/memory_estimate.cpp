@@ -41,7 +41,7 @@ MemoryEstimate EstimateMemory(const RunConfig& c, const CaseMeshes& m) {
   for (const Panel& p : m.panels.panels) n += p.blade == 0 && p.kind != PanelKind::kWake;
   const double ns = c.mesh.spanwise_panels;
   const double z = m.panels.blades;
-  const double steps = c.unsteady.step_deg > 0 ? 360.0 / c.unsteady.step_deg : 60.0;
+  const double steps = c.evaluation.unsteady.step_deg > 0 ? 360.0 / c.evaluation.unsteady.step_deg : 60.0;
   const double dofs = 3.0 * static_cast<double>(m.solid.nodes.size());
 
   const double steady = kDouble * (4 * n * n + 2 * n * ns);

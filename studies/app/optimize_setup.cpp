@@ -1,7 +1,6 @@
 #include "studies/app/optimize_setup.hpp"
 
 #include "parametrization/geometry/blade_variable.hpp"
-#include "studies/app/solver_options.hpp"
 #include "studies/config/enum_names.hpp"
 
 namespace hf {
@@ -28,17 +27,17 @@ PropellerProblemSetup MakeProblemSetup(const RunConfig& c) {
   d.density = c.material.density;
   d.rpm = c.flow.rpm;
   d.advance_ratio = c.flow.advance_ratio;
-  d.bem = SteadyBemOptions(c);
-  d.spin_softening = c.fem.spin_softening;
-  d.stress_stiffening = c.fem.stress_stiffening;
-  d.modes = c.fem.modes;
+  d.bem = c.evaluation.bem;
+  d.spin_softening = c.evaluation.spin_softening;
+  d.stress_stiffening = c.evaluation.stress_stiffening;
+  d.modes = c.evaluation.modal.num_modes;
   d.stress = o.stress == "max_principal" ? StressMeasure::kMaxPrincipal : StressMeasure::kVonMises;
   d.ks_rho = o.ks_rho;
   d.force.enabled = o.force_enabled;
   d.force.bearing = o.force_bearing;
   d.force.component = FromName(kForceComponentNames, o.force_component).value_or(0);
   d.force.order = o.force_order;
-  d.force.unsteady = UnsteadyBemOptions(c);
+  d.force.unsteady = c.evaluation.unsteady;
   d.force.wake = c.flow.wake;
   s.objective = ParseDesignFunctional(o.objective, "optimize.objective");
   using TM = ThrustConstraint::Mode;

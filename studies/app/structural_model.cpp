@@ -23,8 +23,8 @@ RotationOptions Rotation(const RunConfig& c, double rpm) {
   RotationOptions r;
   r.rpm = rpm;
   r.axis = Eigen::Vector3d::UnitX();  // the shaft (propellers); for a foil: rotation about x through the root
-  r.spin_softening = c.fem.spin_softening;
-  r.stress_stiffening = c.fem.stress_stiffening;
+  r.spin_softening = c.evaluation.spin_softening;
+  r.stress_stiffening = c.evaluation.stress_stiffening;
   return r;
 }
 
@@ -88,7 +88,7 @@ StructuralModel::StructuralModel(const AnalysisContext& ctx, bool with_mass) : m
 
 ModalOptions StructuralModel::Modes(const RunConfig& c) const {
   ModalOptions mo;
-  mo.num_modes = std::min<int>(c.fem.modes, static_cast<int>(K.rows()) - 1);
+  mo.num_modes = std::min<int>(c.evaluation.modal.num_modes, static_cast<int>(K.rows()) - 1);
   return mo;
 }
 
@@ -127,8 +127,8 @@ StressSummary SummariseStresses(const RunConfig& c, const CaseMeshes& m, const A
 
 Status CaseAddedMass(const RunConfig& c, const CaseMeshes& m, HydroelasticMatrices* out) {
   if (c.geometry_kind == GeometryKind::kFoil)
-    return FoilAddedMass(m.panels, m.solid, c.flow.density, c.coupling.root_wall, out);
-  return PropellerAddedMass(m.panels, m.solid, c.flow.density, c.bem.repanel_wake, out);
+    return FoilAddedMass(m.panels, m.solid, c.evaluation.bem.rho, c.coupling.root_wall, out);
+  return PropellerAddedMass(m.panels, m.solid, c.evaluation.bem.rho, c.evaluation.repanel_wake, out);
 }
 
 namespace {

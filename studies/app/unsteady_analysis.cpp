@@ -9,7 +9,6 @@
 #include "parametrization/core/finite_output.hpp"
 #include "parametrization/meshing/vtu_writer.hpp"
 #include "solver/bem/unsteady_solver.hpp"
-#include "studies/app/solver_options.hpp"
 #include "studies/app/plots.hpp"
 #include "studies/app/structural_model.hpp"
 #include "studies/config/schema.hpp"
@@ -28,14 +27,14 @@ Status UnsteadyAnalysis(AnalysisContext& ctx) {
   const RunConfig& c = ctx.config;
   if (c.geometry_kind != GeometryKind::kPropeller || !c.propeller)
     return Status::Make(StatusCode::kInvalidInput, "unsteady needs a propeller");
-  UnsteadyOptions o = UnsteadyBemOptions(c);
-  o.keep_fields = c.output.vtu && c.unsteady.vtu_every > 0;
+  UnsteadyOptions o = c.evaluation.unsteady;
+  o.keep_fields = c.output.vtu && c.output.vtu_every > 0;
   const double d = c.propeller->diameter, J = c.flow.advance_ratio;
   const UnsteadyPropellerSolver solver(ctx.meshes.panels, d, o);
   if (!solver.status().ok()) return solver.status();
   const UnsteadyResult r = solver.Solve(J, *c.flow.wake);
   if (!r.status.ok() && r.status.code != StatusCode::kNotConverged) return r.status;
-  const int n = r.steps_per_revolution, kmax = std::min(c.unsteady.harmonics, n / 2 - 1);
+  const int n = r.steps_per_revolution, kmax = std::min(c.output.harmonics, n / 2 - 1);
 
   Json& s = ctx.summary;
   const double eta = r.mean_kq != 0 ? J * r.mean_kt / (2 * kPi * r.mean_kq) : 0.0;
@@ -94,7 +93,7 @@ Status UnsteadyAnalysis(AnalysisContext& ctx) {
     const KeyBladeLayout& layout = solver.layout();
     std::ostringstream pvd;
     pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
-    for (int i = 0; i < n; i += c.unsteady.vtu_every) {
+    for (int i = 0; i < n; i += c.output.vtu_every) {
       VtuField cp{1, std::vector<double>(mesh.panels.size(), 0.0)}, phi{1, std::vector<double>(mesh.panels.size(), 0.0)};
       for (std::size_t p = 0; p < mesh.panels.size(); ++p) {
         if (mesh.panels[p].blade != 0 || layout.fold[p] < 0) continue;  // key blade only: the others lag

@@ -17,7 +17,7 @@ bool StepDividesBladeSpacing(int blades, double step_deg) {
 
 /// True when the wake panels are as long as one step (the unsteady wake sheds one panel per step).
 bool WakePanelIsOneStep(const RunConfig& cfg) {
-  return std::abs(cfg.mesh.wake.panel_angle_deg - cfg.unsteady.step_deg) <= 1e-9 * cfg.unsteady.step_deg;
+  return std::abs(cfg.mesh.wake.panel_angle_deg - cfg.evaluation.unsteady.step_deg) <= 1e-9 * cfg.evaluation.unsteady.step_deg;
 }
 
 }  // namespace
@@ -27,7 +27,6 @@ void Loader::ReadCase(RunConfig& cfg) {
   cfg.document = root_;
   cfg.name = Has("case.name") ? Str("case.name") : file_.stem().string();
   CheckName(cfg.name);
-  cfg.analysis = Str("case.analysis");
   if (!Has("geometry.kind")) throw Missing("geometry.kind");
   const std::string kind = Str("geometry.kind");
   cfg.geometry_kind = *FromName<GeometryKind>(kind);
@@ -71,15 +70,15 @@ void Loader::CheckAnalysisNeeds(const RunConfig& cfg) const {
 void Loader::CheckUnsteadySteps(const RunConfig& cfg) const {
   if (!(cfg.analysis == "unsteady" || (cfg.analysis == "hydroelastic" && cfg.coupling.time_domain))) return;
   const int z = cfg.propeller ? cfg.propeller->blades : 1;
-  if (!StepDividesBladeSpacing(z, cfg.unsteady.step_deg)) {
+  if (!StepDividesBladeSpacing(z, cfg.evaluation.unsteady.step_deg)) {
     std::ostringstream os;
-    os << "the step " << cfg.unsteady.step_deg << " deg does not divide the blade spacing 360/Z = " << 360.0 / z
+    os << "the step " << cfg.evaluation.unsteady.step_deg << " deg does not divide the blade spacing 360/Z = " << 360.0 / z
        << " deg (the key-blade method needs an integer number of steps per blade)";
     throw FailKey("unsteady.step_deg", os.str());
   }
   if (!WakePanelIsOneStep(cfg)) {
     std::ostringstream os;
-    os << "the unsteady wake needs one panel per step: set mesh.wake.panel_angle_deg to " << cfg.unsteady.step_deg
+    os << "the unsteady wake needs one panel per step: set mesh.wake.panel_angle_deg to " << cfg.evaluation.unsteady.step_deg
        << " (now " << cfg.mesh.wake.panel_angle_deg << ")";
     throw FailKey("mesh.wake.panel_angle_deg", os.str());
   }
@@ -97,12 +96,12 @@ void Loader::CheckOptimizeNeeds(const RunConfig& cfg) const {
 /// optimize with the force harmonic: the unsteady BEM's steps, as CheckUnsteadySteps.
 void Loader::CheckForceHarmonicSteps(const RunConfig& cfg) const {
   if (!(cfg.analysis == "optimize" && cfg.optimize.force_enabled)) return;
-  if (!StepDividesBladeSpacing(cfg.propeller->blades, cfg.unsteady.step_deg))
+  if (!StepDividesBladeSpacing(cfg.propeller->blades, cfg.evaluation.unsteady.step_deg))
     throw FailKey("unsteady.step_deg", "the step must divide the blade spacing 360/Z (force harmonic of the unsteady BEM)");
   if (!WakePanelIsOneStep(cfg))
     throw FailKey("mesh.wake.panel_angle_deg",
                   "the unsteady wake needs one panel per step: set mesh.wake.panel_angle_deg to " +
-                      FormatNumber(cfg.unsteady.step_deg));
+                      FormatNumber(cfg.evaluation.unsteady.step_deg));
 }
 
 }  // namespace hf::config_detail

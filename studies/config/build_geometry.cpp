@@ -26,7 +26,7 @@ void Loader::ReadGeometryAndMesh(RunConfig& cfg) {
     } else {
       cfg.foil = BuildFoil(cfg.name);
     }
-    cfg.mesh = BuildMesh();
+    cfg.mesh.Validate();  // stored by StoreValues
   } catch (const InputError& e) {
     throw LocateHere(e);
   }

@@ -3,7 +3,7 @@
 ///
 /// The enumerations carry their tables beside them (parametrization/core/enum_table.hpp explains
 /// the mechanism: ThicknessForm, MeanlineForm, DistributionKind, Spacing, FeElement,
-/// FoilParams::Planform, BladeQuantity, BladeVariable::Mode, GeometryKind, KuttaKind). The keys
+/// FoilParams::Planform, BladeQuantity, BladeVariable::Mode, GeometryKind; KuttaCondition, ElasticWake, DampingVelocity in the solvers' option headers). The keys
 /// here are two-valued choices stored as a bool, the force component stored as an index, and the
 /// analyses; the loader, the schema (and docs/config.md) and the optimisation read these tables.
 #pragma once

@@ -28,27 +28,22 @@ RunConfig Loader::Load() {
   }
   Walk(root_, "");
 
-  // The checks that can fail, in this order: the case name and geometry.kind, the blade and mesh,
-  // what the analysis needs, the unsteady steps, the wake file, what optimize needs, its keys and
-  // force harmonic, the output files. The plain values in between cannot fail (phase 1 checked them).
+  // Every key tied to a RunConfig field (the schema's Field) is stored first: phase 1 checked its
+  // value, so storing cannot fail. Then the checks that can, in this order: the case name and
+  // geometry.kind, the blade and mesh, what the analysis needs, the unsteady steps, the wake file,
+  // what optimize needs, its variables and force harmonic, the output files.
   RunConfig cfg;
+  StoreValues(cfg);
   ReadCase(cfg);
   ReadGeometryAndMesh(cfg);
   CheckAnalysisNeeds(cfg);
-  cfg.material = BuildMaterial();
-  cfg.loads = BuildLoads();
-  cfg.fem = BuildFem();
-  cfg.campbell = BuildCampbell();
-  cfg.bem = BuildBem();
-  cfg.coupling = BuildCoupling();
-  cfg.unsteady = BuildUnsteady();
-  cfg.flow = BuildFlow();
+  cfg.evaluation.unsteady.bem = cfg.evaluation.bem;  // the unsteady BEM solves with the steady options
   CheckUnsteadySteps(cfg);
   ReadWake(cfg.flow);
   CheckOptimizeNeeds(cfg);
-  cfg.optimize = BuildOptimize(cfg);
+  CheckOptimize(cfg);
   CheckForceHarmonicSteps(cfg);
-  cfg.output = BuildOutput();
+  ReadReferenceCsv(cfg.output);
   cfg.resolved = Resolve(cfg);
   return cfg;
 }

@@ -4,15 +4,14 @@
 /// Its member functions are defined by responsibility, one file each:
 ///   load.cpp                 parsing, the order of the checks (Load) and the public entry points;
 ///   loader_errors.cpp        errors at the YAML position of a key or value (Fail*, Missing);
-///   node_access.cpp          typed access to a key's value or its schema default (Has, Str, Double, ...);
+///   node_access.cpp          typed access to a key's value or its schema default (Has, Str, Double, ...),
+///                            and StoreValues: every key tied to a field (schema.cpp, Field) stored there;
 ///   walk_schema.cpp          phase 1: every key against the schema, every value's type and range;
 ///   check_variables.cpp      the design variables of optimize.variables;
 ///   build_case.cpp           case.*, geometry.kind and the checks that tie an analysis to other keys;
 ///   build_geometry.cpp       geometry.propeller.* (with its tables) and geometry.foil.*;
-///   build_mesh.cpp           mesh.*;
-///   build_physics.cpp        material.*, flow.* (and the wake file), loads.*, fem.*, campbell.*, output.*;
-///   build_solvers.cpp        bem.*, coupling.*, unsteady.*;
-///   build_optimize.cpp       optimize.*;
+///   build_files.cpp          the files named by flow.wake_file and output.reference_csv;
+///   build_optimize.cpp       the checks of optimize.* and its design variables;
 ///   resolved_yaml.cpp        the resolved configuration (config.resolved.yaml).
 #pragma once
 
@@ -65,6 +64,8 @@ class Loader {
   bool Bool(const std::string& path) const;
   /// A list of numbers as given, or the schema default ("[a, b, c]").
   std::vector<double> DoubleList(const std::string& path) const;
+  /// Every key tied to a RunConfig field that the file gives, stored in its field.
+  void StoreValues(RunConfig& cfg) const;
 
   // --- phase 1: keys, types, ranges (walk_schema.cpp) -------------------------------------------
   void Walk(const YAML::Node& map, const std::string& path);
@@ -99,21 +100,11 @@ class Loader {
   PropellerParams BuildPropeller(const Tables& t, const std::string& name) const;
   void CheckStations(const Tables& t) const;
   FoilParams BuildFoil(const std::string& name) const;
-  MeshOptions BuildMesh() const;
 
-  // --- the other sections (build_physics.cpp, build_solvers.cpp, build_optimize.cpp) ------------
-  MaterialConfig BuildMaterial() const;
-  FlowConfig BuildFlow() const;
+  // --- files and optimize (build_files.cpp, build_optimize.cpp) ---------------------------------
   void ReadWake(FlowConfig& flow) const;
-  LoadsConfig BuildLoads() const;
-  FemConfig BuildFem() const;
-  CampbellConfig BuildCampbell() const;
-  OutputConfig BuildOutput() const;
-  BemConfig BuildBem() const;
-  CouplingConfig BuildCoupling() const;
-  UnsteadyConfig BuildUnsteady() const;
-  OptimizeConfig BuildOptimize(const RunConfig& cfg) const;
-  std::vector<int> IntList(const std::string& key) const;
+  void ReadReferenceCsv(OutputConfig& output) const;
+  void CheckOptimize(RunConfig& cfg) const;
   std::vector<OptimizeVariableConfig> BuildVariables(const RunConfig& cfg) const;
   /// The file named by the value of `key`, relative to the folder of the case file.
   std::filesystem::path RelativeToCase(const std::string& key) const;

@@ -1,4 +1,5 @@
-// Loader: typed access to the value of a key, or its schema default (loader.hpp).
+// Loader: typed access to the value of a key, or its schema default, and the store of the keys
+// tied to a RunConfig field (loader.hpp).
 #include "parametrization/core/error.hpp"
 #include "studies/config/loader.hpp"
 #include "studies/config/scalar_text.hpp"
@@ -50,6 +51,11 @@ bool Loader::Bool(const std::string& path) const {
   auto v = ParseBoolText(Text(path));
   HF_VERIFY(v, "bad default of " << path);
   return *v;
+}
+
+void Loader::StoreValues(RunConfig& cfg) const {
+  for (const KeySpec& k : Schema())
+    if (k.store && Has(k.path)) k.store(cfg, values_.at(k.path));
 }
 
 }  // namespace hf::config_detail

@@ -48,22 +48,10 @@ YAML::Node Loader::ResolvedValue(const KeySpec& k, const RunConfig& cfg) const {
   // Absolute: the resolved file runs from anywhere.
   if (k.path == "output.reference_csv") return YAML::Node(cfg.output.reference_csv.string());
   if (k.path == "case.name") return YAML::Node(cfg.name);
+  if (k.value) return k.value(cfg);  // a key tied to its RunConfig field
   if (k.type != KeyType::kDoubleList) return YAML::Node(Text(k.path));
-  YAML::Node value(YAML::NodeType::Sequence);
-  if (k.path == "flow.advance_ratios" || k.path == "output.cp_radii") {
-    for (double v : k.path == "flow.advance_ratios" ? cfg.flow.advance_ratios : cfg.output.cp_radii)
-      value.push_back(FormatNumber(v));
-  } else if (StartsWith(k.path, "mesh.wake.")) {  // optional wake pitch table
-    if (Has(k.path))
-      for (const auto& item : values_.at(k.path)) value.push_back(item.as<std::string>());
-  } else if (StartsWith(k.path, "optimize.")) {
-    const std::vector<int>& v = k.path == "optimize.frequencies.modes"          ? cfg.optimize.modes
-                                : k.path == "optimize.frequencies.shaft_orders" ? cfg.optimize.shaft_orders
-                                                                                : cfg.optimize.blade_orders;
-    for (int i : v) value.push_back(std::to_string(i));
-  } else {
-    for (const std::string& s : tables_.text.at(LastComponent(k.path))) value.push_back(s);
-  }
+  YAML::Node value(YAML::NodeType::Sequence);  // the radial tables, as given
+  for (const std::string& s : tables_.text.at(LastComponent(k.path))) value.push_back(s);
   value.SetStyle(YAML::EmitterStyle::Flow);
   return value;
 }

@@ -2,7 +2,9 @@
 /// \brief RunConfig: one case file, validated and converted into the option structs of every module.
 ///
 /// Built by LoadRunConfig (load.hpp) from a YAML case file; every value in it has passed the schema
-/// (schema.hpp) and the parametrization's own Validate functions. Lengths are in metres, angles in the
+/// (schema.hpp) and the parametrization's own Validate functions. The solvers' options are held in
+/// the solvers' own structs (header-only option files: bem_options.hpp, modal_options.hpp,
+/// coupling_options.hpp); the structs defined here hold what only the analyses use. Lengths are in metres, angles in the
 /// units of the parametrization structs (they convert degrees themselves).
 #pragma once
 
@@ -18,6 +20,7 @@
 #include "parametrization/geometry/blade_geometry.hpp"
 #include "parametrization/meshing/mesh_options.hpp"
 #include "parametrization/flow/wake_field.hpp"
+#include "solver/coupling/coupling_options.hpp"  // option structs only: hf_config links no solver
 
 namespace hf {
 
@@ -36,27 +39,16 @@ struct MaterialConfig {
   double density = 2800.0;         ///< rho_s [kg/m^3], > 0
 };
 
-/// Operating condition (keys flow.*).
+/// Operating condition (keys flow.*; the fluid density flow.density is evaluation.bem.rho).
 struct FlowConfig {
   double rpm = 0.0;  ///< shaft speed n [rev/min], >= 0: centrifugal load and rotating prestress
   /// Advance ratios J = V_A/(n D) of the open-water sweep, each > 0 (the BEM coefficients do not
   /// depend on n, so rpm does not enter them).
   std::vector<double> advance_ratios = {0.5, 0.6, 0.7, 0.833, 0.9, 1.0, 1.1};
-  double density = 1000.0;  ///< fluid density rho [kg/m^3], > 0
   double advance_ratio = 0.833;  ///< J of the single-point analyses (hydroelastic, unsteady), > 0
   /// Effective wake (flow.wake_file, absolute; empty = uniform inflow) and its content.
   std::filesystem::path wake_file;
   std::shared_ptr<const WakeField> wake;
-};
-
-/// Unsteady BEM options (keys unsteady.*; solver/bem/unsteady_solver.hpp).
-struct UnsteadyConfig {
-  double step_deg = 6.0;            ///< blade-angle step; 360 / (Z step) an integer
-  int min_revolutions = 2;          ///< [1, 50]
-  int max_revolutions = 10;         ///< [1, 50]
-  double periodic_tolerance = 1e-5; ///< max |Delta K_T| between revolutions
-  int harmonics = 12;               ///< highest shaft order reported, [1, 60]
-  int vtu_every = 10;               ///< panels VTU every n steps of the last revolution (0: none)
 };
 
 /// Structural loads besides rotation (keys loads.*).
@@ -64,13 +56,6 @@ struct LoadsConfig {
   /// Uniform pressure on the face (pressure side) [Pa], pushing the blade towards the back (for a
   /// propeller: upstream, the direction of the thrust on the blade).
   double face_pressure = 0.0;
-};
-
-/// Structural analysis options (keys fem.*).
-struct FemConfig {
-  int modes = 10;                  ///< number of lowest modes, [1, 200]
-  bool spin_softening = true;      ///< -Omega^2 M_P in the rotating stiffness
-  bool stress_stiffening = true;   ///< K_sigma from the centrifugal (+ face pressure) prestress
 };
 
 /// Campbell diagram (keys campbell.*): modes at `points` shaft speeds from 0 to rpm_max.
@@ -81,26 +66,8 @@ struct CampbellConfig {
   double margin = 0.10;     ///< frequency-separation margin band drawn around each order, [0, 0.5)
 };
 
-/// Kutta condition of the steady BEM (key bem.kutta).
-enum class KuttaKind { kPressure, kMorino };
-inline constexpr std::array<EnumName<KuttaKind>, 2> kKuttaKindNames = {{
-    {KuttaKind::kPressure, "pressure"},
-    {KuttaKind::kMorino, "morino"},
-}};
-constexpr const auto& NameTable(KuttaKind) { return kKuttaKindNames; }
-
-/// Steady boundary element method options (keys bem.*; solver/bem/steady_solver.hpp).
-struct BemConfig {
-  KuttaKind kutta = KuttaKind::kPressure;  ///< iterative pressure Kutta or Morino's linear one
-  double friction_coefficient = 0.004;     ///< constant skin-friction C_f [-], [0, 0.05]
-  double kutta_tolerance = 1e-3;           ///< max |C_p(back TE) - C_p(face TE)| (C_p on n^2 D^2)
-  int kutta_max_iterations = 20;           ///< Newton iterations of the pressure Kutta condition
-  /// Re-panel the helical wake before solving (first panel = TE panel length, growth 1.25, at most
-  /// 15 deg; RepanelWake in solver/bem/propeller_influence.hpp).
-  bool repanel_wake = true;
-};
-
-/// Fluid-structure coupling (keys coupling.*; solver/coupling/).
+/// Which coupled stages the analyses add (keys coupling.*; the models and tolerances of the
+/// coupling are in RunConfig::evaluation).
 struct CouplingConfig {
   /// Also compute wet modes (added mass of the BEM) in `modal` and `campbell`; `hydroelastic`
   /// always does.
@@ -110,22 +77,9 @@ struct CouplingConfig {
   int consistent_basis = 30;
   /// Foils: the root plane y = 0 is a rigid wall (method of images; the root cap is removed).
   bool root_wall = true;
-  /// Vibration-induced wake: "frozen" (no shed vorticity: apparent mass) or "morino_kutta".
-  std::string elastic_wake = "frozen";
-  bool damping = true;                  ///< lumped hydrodynamic damping D^Lh (propellers)
-  std::string damping_velocity = "total";  ///< "total" steady velocity or "inflow" (paper's QC)
-  bool deformed_iteration = true;       ///< re-solve the BEM on the deformed blade (hydroelastic)
-  double kt_tolerance = 1e-5;           ///< |Delta K_T| between iterations, (0, 0.1]
-  double relaxation = 1.0;              ///< under-relaxation of the displacement, (0, 1]
-  int max_iterations = 30;              ///< [1, 200]
-  /// Panel forces to nodes: "consistent" (element face shape functions) or "corner" (F/4 per
-  /// corner, the paper's, Young 2007).
-  std::string load_transfer = "consistent";
+  bool deformed_iteration = true;  ///< hydroelastic: re-solve the BEM on the deformed blade
   /// hydroelastic: also the time-domain response in flow.wake_file (unsteady BEM + HHT-alpha).
   bool time_domain = false;
-  double hht_alpha = -0.05;              ///< Hughes' alpha, [-1/3, 0]
-  int time_max_revolutions = 8;          ///< [1, 50]
-  double time_periodic_tolerance = 1e-3; ///< tip-displacement change between revolutions / its range
 };
 
 /// What a run writes besides config.resolved.yaml and summary.json (keys output.*).
@@ -136,6 +90,8 @@ struct OutputConfig {
   /// Reference open-water CSV overlaid on open_water.png (columns J and KTP or KT_total, optional
   /// KQP or 10KQ_total, eta0); absolute, or empty for none.
   std::filesystem::path reference_csv;
+  int harmonics = 12;  ///< unsteady.harmonics: highest shaft order of the force harmonics reported, [1, 60]
+  int vtu_every = 10;  ///< unsteady.vtu_every: panels VTU every n steps of the last revolution (0: none)
 };
 
 /// One design variable of an optimisation (keys optimize.variables[i].*).
@@ -189,11 +145,15 @@ struct RunConfig {
   MaterialConfig material;
   FlowConfig flow;
   LoadsConfig loads;
-  FemConfig fem;
   CampbellConfig campbell;
-  BemConfig bem;
+  /// The solver options of every analysis, in the solvers' own structs: bem.* and flow.density
+  /// (bem: Kutta condition, friction, rho; repanel_wake), fem.* (modal.num_modes, spin_softening,
+  /// stress_stiffening), the coupling's models and tolerances (hydro, iteration,
+  /// consistent_load_transfer, time) and unsteady.* (unsteady; its bem is a copy of bem). Each
+  /// analysis copies it and sets the stages it runs and the operating point; FEM-only analyses
+  /// read its FEM part.
+  PropellerEvaluationOptions evaluation;
   CouplingConfig coupling;
-  UnsteadyConfig unsteady;
   OptimizeConfig optimize;
   OutputConfig output;
   /// Every key of the schema that applies to this case, with its default filled in (written as

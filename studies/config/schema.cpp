@@ -9,6 +9,7 @@
 #include "parametrization/geometry/blade_variable.hpp"
 #include "parametrization/meshing/mesh_options.hpp"
 #include "studies/config/enum_names.hpp"
+#include "studies/config/key_binding.hpp"
 #include "studies/config/run_config.hpp"
 
 namespace hf {
@@ -63,6 +64,9 @@ std::string Bool(bool b) { return b ? "true" : "false"; }
 Bound Incl(double v) { return {v, true}; }
 Bound Excl(double v) { return {v, false}; }
 
+/// The accessor of a RunConfig field for K::Field: F(evaluation.bem.rho).
+#define F(member) [](auto& c) -> auto& { return c.member; }
+
 /// Builder of one entry, so the table below reads as one line per key.
 struct K {
   KeySpec s;
@@ -80,23 +84,32 @@ struct K {
   K& MinKey(std::string k) { s.min_key = std::move(k); return *this; }
   K& Even() { s.even = true; return *this; }
   K& Allowed(std::vector<std::string> a) { s.allowed = std::move(a); return *this; }
+  /// The RunConfig field the key is stored in (key_binding.hpp): its default, its names (enums)
+  /// and the loader's store come from it. After Allowed, when the allowed names are a subset.
+  template <class Get>
+  K& Field(Get get) { config_detail::BindField(s, Defaults(), get); return *this; }
+  template <class T, std::size_t N, class Get>
+  K& Field(const std::array<EnumName<T>, N>& table, Get get) {
+    config_detail::BindField(s, Defaults(), table, get);
+    return *this;
+  }
+  /// A key stored by hand (a value that means "none").
+  template <class S, class V>
+  K& Store(S store, V value) {
+    s.store = store;
+    s.value = value;
+    return *this;
+  }
+  static const RunConfig& Defaults() {
+    static const RunConfig defaults;
+    return defaults;
+  }
   operator KeySpec() const { return s; }  // NOLINT: builder
 };
 
 std::vector<KeySpec> BuildSchema() {
   const PropellerParams prop;
   const FoilParams foil;
-  const MeshOptions mesh;
-  const MaterialConfig material;
-  const OutputConfig output;
-  const FlowConfig flow;
-  const LoadsConfig loads;
-  const FemConfig fem;
-  const CampbellConfig campbell;
-  const BemConfig bem;
-  const CouplingConfig coupling;
-  const UnsteadyConfig unsteady;
-  const OptimizeConfig opt;
   using T = KeyType;
   const std::string p = "geometry.propeller.";
   const std::string f = "geometry.foil.";
@@ -106,8 +119,7 @@ std::vector<KeySpec> BuildSchema() {
         " spaces, first a letter, digit or '_', no trailing space, at most 100 bytes (the file stem must obey it too)")
           .Note("file stem"),
       K("case.analysis", T::kEnum, "what `hydroflex run` computes")
-          .Def("mesh")
-          .Allowed(AnalysisNames()),
+          .Allowed(AnalysisNames()).Field(F(analysis)),
       K("geometry.kind", T::kEnum, "propeller (geometry.propeller.*) or cantilever foil/plate (geometry.foil.*)")
           .Req()
           .Allowed(EnumNames<GeometryKind>()),
@@ -172,212 +184,212 @@ std::vector<KeySpec> BuildSchema() {
           .Def(ToName(kTrailingEdgeNames, foil.section.closed_trailing_edge())).Allowed(EnumNames(kTrailingEdgeNames)),
       // --- mesh -------------------------------------------------------------------------------
       K("mesh.chordwise_panels", T::kInt, "NC: BEM panels around a section (NC/2 per side; NC/2 solid elements chordwise)")
-          .Def(std::to_string(mesh.chordwise_panels)).Units("-").Even().Min(Incl(4)).Max(Incl(400)),
+          .Units("-").Even().Min(Incl(4)).Max(Incl(400)).Field(F(mesh.chordwise_panels)),
       K("mesh.spanwise_panels", T::kInt, "MR: spanwise strips (= solid elements along the span)")
-          .Def(std::to_string(mesh.spanwise_panels)).Units("-").Min(Incl(1)).Max(Incl(200)),
+          .Units("-").Min(Incl(1)).Max(Incl(200)).Field(F(mesh.spanwise_panels)),
       K("mesh.chordwise_spacing", T::kEnum, "chordwise stations: cosine clusters at LE and TE")
-          .Def(ToName(mesh.chordwise_spacing)).Allowed({ToName(Spacing::kCosine), ToName(Spacing::kUniform)}),
-      K("mesh.spanwise_spacing", T::kEnum, "spanwise rows (half_cosine_tip clusters at the tip)")
-          .Def(ToName(mesh.spanwise_spacing)).Allowed(EnumNames<Spacing>()),
+          .Allowed({ToName(Spacing::kCosine), ToName(Spacing::kUniform)}).Field(F(mesh.chordwise_spacing)),
+      K("mesh.spanwise_spacing", T::kEnum, "spanwise rows (half_cosine_tip clusters at the tip)").Field(F(mesh.spanwise_spacing)),
       K("mesh.root_cap", T::kBool, "close the root section with panels (when there is no hub)")
-          .Def(Bool(mesh.root_cap)),
-      K("mesh.wake.enabled", T::kBool, "helical trailing wake (propellers with a sharp TE)").Def(Bool(mesh.wake.enabled)),
-      K("mesh.wake.revolutions", T::kDouble, "wake length").Def(Num(mesh.wake.revolutions)).Units("rev")
-          .Min(Excl(0)).Max(Incl(20)),
+          .Field(F(mesh.root_cap)),
+      K("mesh.wake.enabled", T::kBool, "helical trailing wake (propellers with a sharp TE)").Field(F(mesh.wake.enabled)),
+      K("mesh.wake.revolutions", T::kDouble, "wake length").Units("rev")
+          .Min(Excl(0)).Max(Incl(20)).Field(F(mesh.wake.revolutions)),
       K("mesh.wake.panel_angle_deg", T::kDouble, "angular length of one wake panel")
-          .Def(Num(mesh.wake.panel_angle_deg)).Units("deg").Min(Incl(0.5)).Max(Incl(30)),
+          .Units("deg").Min(Incl(0.5)).Max(Incl(30)).Field(F(mesh.wake.panel_angle_deg)),
       K("mesh.wake.pitch", T::kEnum,
         "wake pitch: the local blade pitch (geometric), pitch_over_D everywhere (constant), or a per-radius table")
-          .Def(mesh.wake.pitch).Allowed({"geometric", "constant", "table"}),
+          .Allowed({"geometric", "constant", "table"}).Field(F(mesh.wake.pitch)),
       K("mesh.wake.table_r_over_R", T::kDoubleList, "radii r/R of the wake pitch table (pitch: table)")
-          .Note("none").Units("-").Min(Incl(0)).Max(Incl(1)),
+          .Note("none").Units("-").Min(Incl(0)).Max(Incl(1)).Field(F(mesh.wake.table_r_over_R)),
       K("mesh.wake.table_pitch_over_D", T::kDoubleList, "wake pitch P_w/D at table_r_over_R (pitch: table)")
-          .Note("none").Units("-").Min(Excl(0)).Max(Incl(kMaxPitch)),
+          .Note("none").Units("-").Min(Excl(0)).Max(Incl(kMaxPitch)).Field(F(mesh.wake.table_pitch_over_D)),
       K("mesh.wake.pitch_over_D", T::kDouble, "wake pitch P/D when pitch is constant")
-          .Def(Num(mesh.wake.pitch_over_D)).Units("-").Min(Excl(0)).Max(Incl(kMaxPitch)),
+          .Units("-").Min(Excl(0)).Max(Incl(kMaxPitch)).Field(F(mesh.wake.pitch_over_D)),
       K("mesh.hub.enabled", T::kBool, "hub panels (cylinder with elliptic end closures); disables the root cap")
-          .Def(Bool(mesh.hub.enabled)),
+          .Field(F(mesh.hub.enabled)),
       K("mesh.hub.upstream_over_D", T::kDouble, "hub length upstream of the blade LE")
-          .Def(Num(mesh.hub.upstream_over_D)).Units("D").Min(Excl(0)).Max(Incl(kMaxHubLength)),
+          .Units("D").Min(Excl(0)).Max(Incl(kMaxHubLength)).Field(F(mesh.hub.upstream_over_D)),
       K("mesh.hub.downstream_over_D", T::kDouble, "hub length downstream of the blade TE")
-          .Def(Num(mesh.hub.downstream_over_D)).Units("D").Min(Excl(0)).Max(Incl(kMaxHubLength)),
+          .Units("D").Min(Excl(0)).Max(Incl(kMaxHubLength)).Field(F(mesh.hub.downstream_over_D)),
       K("mesh.hub.nose_over_D", T::kDouble, "axial length of each elliptic end closure (at most the shorter hub length)")
-          .Def(Num(mesh.hub.nose_over_D)).Units("D").Min(Excl(0)).Max(Incl(kMaxHubLength)),
+          .Units("D").Min(Excl(0)).Max(Incl(kMaxHubLength)).Field(F(mesh.hub.nose_over_D)),
       K("mesh.hub.circumferential_panels", T::kInt, "hub panels around between two blades")
-          .Def(std::to_string(mesh.hub.circumferential_panels)).Units("-").Min(Incl(2)).Max(Incl(100)),
+          .Units("-").Min(Incl(2)).Max(Incl(100)).Field(F(mesh.hub.circumferential_panels)),
       K("mesh.hub.upstream_panels", T::kInt, "hub panels along the upstream part")
-          .Def(std::to_string(mesh.hub.upstream_panels)).Units("-").Min(Incl(2)).Max(Incl(100)),
+          .Units("-").Min(Incl(2)).Max(Incl(100)).Field(F(mesh.hub.upstream_panels)),
       K("mesh.hub.downstream_panels", T::kInt, "hub panels along the downstream part")
-          .Def(std::to_string(mesh.hub.downstream_panels)).Units("-").Min(Incl(2)).Max(Incl(100)),
-      K("mesh.fe.element", T::kEnum, "solid element: hex20r (C3D20R), hex20 (C3D20), hex8 (C3D8), hex8i (C3D8I)")
-          .Def(ToName(mesh.fe_element)).Allowed(EnumNames<FeElement>()),
-      K("mesh.fe.layers", T::kInt, "solid elements through the thickness").Def(std::to_string(mesh.fe_layers))
-          .Units("-").Min(Incl(1)).Max(Incl(8)),
+          .Units("-").Min(Incl(2)).Max(Incl(100)).Field(F(mesh.hub.downstream_panels)),
+      K("mesh.fe.element", T::kEnum, "solid element: hex20r (C3D20R), hex20 (C3D20), hex8 (C3D8), hex8i (C3D8I)").Field(F(mesh.fe_element)),
+      K("mesh.fe.layers", T::kInt, "solid elements through the thickness")
+          .Units("-").Min(Incl(1)).Max(Incl(8)).Field(F(mesh.fe_layers)),
       // --- material, output -------------------------------------------------------------------
       K("material.youngs_modulus", T::kDouble, "Young's modulus E (default: aluminium)")
-          .Def(Num(material.youngs_modulus)).Units("Pa").Min(Incl(1e5)).Max(Incl(1e12)),
-      K("material.poisson_ratio", T::kDouble, "Poisson's ratio nu").Def(Num(material.poisson_ratio)).Units("-")
-          .Min(Excl(-1)).Max(Excl(0.5)),
-      K("material.density", T::kDouble, "density rho_s").Def(Num(material.density)).Units("kg/m^3")
-          .Min(Incl(10)).Max(Incl(25000)),
+          .Units("Pa").Min(Incl(1e5)).Max(Incl(1e12)).Field(F(material.youngs_modulus)),
+      K("material.poisson_ratio", T::kDouble, "Poisson's ratio nu").Units("-")
+          .Min(Excl(-1)).Max(Excl(0.5)).Field(F(material.poisson_ratio)),
+      K("material.density", T::kDouble, "density rho_s").Units("kg/m^3")
+          .Min(Incl(10)).Max(Incl(25000)).Field(F(material.density)),
       // --- operating condition, loads, structural analysis ---------------------------------------
       K("flow.rpm", T::kDouble, "shaft speed: centrifugal load and rotating prestress (static, modal); open_water: dimensional Delta phi only")
-          .Def(Num(flow.rpm)).Units("rpm").Min(Incl(0)).Max(Incl(kMaxRpm)),
+          .Units("rpm").Min(Incl(0)).Max(Incl(kMaxRpm)).Field(F(flow.rpm)),
       K("flow.advance_ratios", T::kDoubleList, "advance ratios J = V_A/(n D) of the open-water sweep (open_water)")
-          .Def(NumList(flow.advance_ratios)).Units("-").Min(Excl(0)).Max(Incl(kMaxAdvance)),
+          .Units("-").Min(Excl(0)).Max(Incl(kMaxAdvance)).Field(F(flow.advance_ratios)),
       K("flow.advance_ratio", T::kDouble, "advance ratio J = V_A/(n D) of the single-point analyses (hydroelastic)")
-          .Def(Num(flow.advance_ratio)).Units("-").Min(Excl(0)).Max(Incl(kMaxAdvance)),
+          .Units("-").Min(Excl(0)).Max(Incl(kMaxAdvance)).Field(F(flow.advance_ratio)),
       K("flow.wake_file", T::kString,
         "effective wake CSV, relative to the case file: grid (r_over_R, angle_deg, v_x, v_t, v_r) or harmonics (r_over_R, component, order, cos, sin); fractions of J n D, angle from top dead centre in the direction of rotation")
           .Note("uniform"),
       K("flow.density", T::kDouble, "fluid density rho (open_water: forces; K_T, K_Q do not depend on it)")
-          .Def(Num(flow.density)).Units("kg/m^3").Min(Incl(0.1)).Max(Incl(2000)),
+          .Units("kg/m^3").Min(Incl(0.1)).Max(Incl(2000)).Field(F(evaluation.bem.rho)),
       K("loads.face_pressure", T::kDouble, "uniform pressure on the face (pressure side), pushing towards the back")
-          .Def(Num(loads.face_pressure)).Units("Pa").Min(Incl(-1e8)).Max(Incl(1e8)),
-      K("fem.modes", T::kInt, "number of lowest natural modes (modal, campbell)").Def(std::to_string(fem.modes))
-          .Units("-").Min(Incl(1)).Max(Incl(200)),
+          .Units("Pa").Min(Incl(-1e8)).Max(Incl(1e8)).Field(F(loads.face_pressure)),
+      K("fem.modes", T::kInt, "number of lowest natural modes (modal, campbell)")
+          .Units("-").Min(Incl(1)).Max(Incl(200)).Field(F(evaluation.modal.num_modes)),
       K("fem.spin_softening", T::kBool, "include -Omega^2 M_P (centrifugal softening) when rotating")
-          .Def(Bool(fem.spin_softening)),
+          .Field(F(evaluation.spin_softening)),
       K("fem.stress_stiffening", T::kBool, "include the geometric stiffness of the centrifugal prestress")
-          .Def(Bool(fem.stress_stiffening)),
+          .Field(F(evaluation.stress_stiffening)),
       K("campbell.rpm_max", T::kDouble, "highest shaft speed of the Campbell diagram")
-          .Def(Num(campbell.rpm_max)).Units("rpm").Min(Excl(0)).Max(Incl(kMaxRpm)),
-      K("campbell.points", T::kInt, "shaft speeds from 0 to rpm_max").Def(std::to_string(campbell.points))
-          .Units("-").Min(Incl(2)).Max(Incl(50)),
+          .Units("rpm").Min(Excl(0)).Max(Incl(kMaxRpm)).Field(F(campbell.rpm_max)),
+      K("campbell.points", T::kInt, "shaft speeds from 0 to rpm_max")
+          .Units("-").Min(Incl(2)).Max(Incl(50)).Field(F(campbell.points)),
       K("campbell.orders", T::kInt, "highest shaft order k drawn (lines f = k n; multiples of Z are blade rate)")
-          .Def(std::to_string(campbell.orders)).Units("-").Min(Incl(1)).Max(Incl(60)),
+          .Units("-").Min(Incl(1)).Max(Incl(60)).Field(F(campbell.orders)),
       K("campbell.margin", T::kDouble, "frequency-separation margin band drawn around each order line")
-          .Def(Num(campbell.margin)).Units("-").Min(Incl(0)).Max(Excl(0.5)),
-      K("bem.kutta", T::kEnum, "Kutta condition: iterative pressure Kutta (equal TE pressure) or Morino's dphi = phi+ - phi-")
-          .Def(ToName(bem.kutta)).Allowed(EnumNames<KuttaKind>()),
+          .Units("-").Min(Incl(0)).Max(Excl(0.5)).Field(F(campbell.margin)),
+      K("bem.kutta", T::kEnum, "Kutta condition: iterative pressure Kutta (equal TE pressure) or Morino's dphi = phi+ - phi-").Field(F(evaluation.bem.kutta)),
       K("bem.friction_coefficient", T::kDouble, "constant skin-friction coefficient C_f of the viscous correction")
-          .Def(Num(bem.friction_coefficient)).Units("-").Min(Incl(0)).Max(Incl(0.05)),
+          .Units("-").Min(Incl(0)).Max(Incl(0.05)).Field(F(evaluation.bem.friction_coefficient)),
       K("bem.kutta_tolerance", T::kDouble, "pressure Kutta: max |Cp(back TE) - Cp(face TE)|, Cp on n^2 D^2")
-          .Def(Num(bem.kutta_tolerance)).Units("-").Min(Excl(0)).Max(Incl(1)),
+          .Units("-").Min(Excl(0)).Max(Incl(1)).Field(F(evaluation.bem.kutta_tolerance)),
       K("bem.kutta_max_iterations", T::kInt, "pressure Kutta: Newton iterations before the point is not_converged")
-          .Def(std::to_string(bem.kutta_max_iterations)).Units("-").Min(Incl(0)).Max(Incl(200)),
+          .Units("-").Min(Incl(0)).Max(Incl(200)).Field(F(evaluation.bem.kutta_max_iterations)),
       K("bem.repanel_wake", T::kBool, "re-panel the helical wake (first panel = TE panel length, growth 1.25, <= 15 deg)")
-          .Def(Bool(bem.repanel_wake)),
+          .Field(F(evaluation.repanel_wake)),
       K("coupling.wet_modes", T::kBool, "also compute wet modes (BEM added mass) in modal and campbell; hydroelastic always does")
-          .Def(Bool(coupling.wet_modes)),
+          .Field(F(coupling.wet_modes)),
       K("coupling.consistent_basis", T::kInt, "dry modes of the basis of the consistent (non-lumped) added mass; 0 = lumped only")
-          .Def(std::to_string(coupling.consistent_basis)).Units("-").Min(Incl(0)).Max(Incl(200)),
+          .Units("-").Min(Incl(0)).Max(Incl(200)).Field(F(coupling.consistent_basis)),
       K("coupling.root_wall", T::kBool, "foils: the root plane y = 0 is a rigid wall (method of images, root cap removed)")
-          .Def(Bool(coupling.root_wall)),
+          .Field(F(coupling.root_wall)),
       K("coupling.elastic_wake", T::kEnum, "wake of the vibrating blade: frozen (no shed vorticity: apparent mass) or morino_kutta (quasi-steady)")
-          .Def(coupling.elastic_wake).Allowed({"frozen", "morino_kutta"}),
+          .Field(F(evaluation.hydro.wake)),
       K("coupling.damping", T::kBool, "lumped hydrodynamic damping D^Lh (propellers; reported, not used by the eigenproblem)")
-          .Def(Bool(coupling.damping)),
+          .Field(F(evaluation.hydro.damping)),
       K("coupling.damping_velocity", T::kEnum, "velocity convecting the elastic potential in the damping: total steady velocity or the inflow (paper)")
-          .Def(coupling.damping_velocity).Allowed({"total", "inflow"}),
+          .Field(F(evaluation.hydro.velocity)),
       K("coupling.deformed_iteration", T::kBool, "hydroelastic: re-solve the BEM on the deformed blade until K_T settles")
-          .Def(Bool(coupling.deformed_iteration)),
+          .Field(F(coupling.deformed_iteration)),
       K("coupling.kt_tolerance", T::kDouble, "hydroelastic: |Delta K_T| between iterations that ends the deformed-blade iteration")
-          .Def(Num(coupling.kt_tolerance)).Units("-").Min(Excl(0)).Max(Incl(0.1)),
+          .Units("-").Min(Excl(0)).Max(Incl(0.1)).Field(F(evaluation.iteration.kt_tolerance)),
       K("coupling.relaxation", T::kDouble, "hydroelastic: under-relaxation w of the displacement, u <- u + w (u_new - u)")
-          .Def(Num(coupling.relaxation)).Units("-").Min(Excl(0)).Max(Incl(1)),
+          .Units("-").Min(Excl(0)).Max(Incl(1)).Field(F(evaluation.iteration.relaxation)),
       K("coupling.max_iterations", T::kInt, "hydroelastic: deformed-blade iterations before the run is not_converged")
-          .Def(std::to_string(coupling.max_iterations)).Units("-").Min(Incl(1)).Max(Incl(200)),
+          .Units("-").Min(Incl(1)).Max(Incl(200)).Field(F(evaluation.iteration.max_iterations)),
       K("coupling.load_transfer", T::kEnum, "panel forces to nodes: element face shape functions (consistent) or F/4 per corner (corner, the paper's)")
-          .Def(coupling.load_transfer).Allowed({"consistent", "corner"}),
+          .Field(kLoadTransferNames, F(evaluation.consistent_load_transfer)),
       K("coupling.time_domain", T::kBool, "hydroelastic: also the time-domain response in flow.wake_file (unsteady BEM, HHT-alpha, unsteady.* steps)")
-          .Def(Bool(coupling.time_domain)),
+          .Field(F(coupling.time_domain)),
       K("coupling.hht_alpha", T::kDouble, "HHT-alpha parameter (Hughes' sign: alpha <= 0, numerical damping of high frequencies)")
-          .Def(Num(coupling.hht_alpha)).Units("-").Min(Incl(-1.0 / 3.0)).Max(Incl(0)),
+          .Units("-").Min(Incl(-1.0 / 3.0)).Max(Incl(0)).Field(F(evaluation.time.alpha)),
       K("coupling.time_max_revolutions", T::kInt, "time domain: revolutions before the run is not_converged")
-          .Def(std::to_string(coupling.time_max_revolutions)).Units("-").Min(Incl(1)).Max(Incl(50)),
+          .Units("-").Min(Incl(1)).Max(Incl(50)).Field(F(evaluation.time.max_revolutions)),
       K("coupling.time_periodic_tolerance", T::kDouble, "time domain: tip-displacement change between revolutions relative to its range")
-          .Def(Num(coupling.time_periodic_tolerance)).Units("-").Min(Excl(0)).Max(Incl(0.5)),
+          .Units("-").Min(Excl(0)).Max(Incl(0.5)).Field(F(evaluation.time.periodic_tolerance)),
       K("unsteady.step_deg", T::kDouble, "blade-angle step; 360/(Z step) must be an integer and mesh.wake.panel_angle_deg equal to it")
-          .Def(Num(unsteady.step_deg)).Units("deg").Min(Incl(0.5)).Max(Incl(30)),
-      K("unsteady.min_revolutions", T::kInt, "revolutions before periodicity is checked").Def(std::to_string(unsteady.min_revolutions))
-          .Units("-").Min(Incl(1)).Max(Incl(50)),
-      K("unsteady.max_revolutions", T::kInt, "revolutions before the run is not_converged").Def(std::to_string(unsteady.max_revolutions))
-          .Units("-").Min(Incl(1)).Max(Incl(50)),
+          .Units("deg").Min(Incl(0.5)).Max(Incl(30)).Field(F(evaluation.unsteady.step_deg)),
+      K("unsteady.min_revolutions", T::kInt, "revolutions before periodicity is checked")
+          .Units("-").Min(Incl(1)).Max(Incl(50)).Field(F(evaluation.unsteady.min_revolutions)),
+      K("unsteady.max_revolutions", T::kInt, "revolutions before the run is not_converged")
+          .Units("-").Min(Incl(1)).Max(Incl(50)).Field(F(evaluation.unsteady.max_revolutions)),
       K("unsteady.periodic_tolerance", T::kDouble, "max |Delta K_T| of the key blade between two revolutions, at every step")
-          .Def(Num(unsteady.periodic_tolerance)).Units("-").Min(Excl(0)).Max(Incl(0.1)),
-      K("unsteady.harmonics", T::kInt, "highest shaft order of the force harmonics reported").Def(std::to_string(unsteady.harmonics))
-          .Units("-").Min(Incl(1)).Max(Incl(60)),
+          .Units("-").Min(Excl(0)).Max(Incl(0.1)).Field(F(evaluation.unsteady.periodic_tolerance)),
+      K("unsteady.harmonics", T::kInt, "highest shaft order of the force harmonics reported")
+          .Units("-").Min(Incl(1)).Max(Incl(60)).Field(F(output.harmonics)),
       K("unsteady.vtu_every", T::kInt, "write panels_NNN.vtu (C_p, phi) every n steps of the last revolution; 0 = none")
-          .Def(std::to_string(unsteady.vtu_every)).Units("-").Min(Incl(0)).Max(Incl(1000)),
+          .Units("-").Min(Incl(0)).Max(Incl(1000)).Field(F(output.vtu_every)),
       // --- optimisation (analysis: optimize) ----------------------------------------------------
-      K("optimize.driver", T::kEnum, "optimisation algorithm (NLopt or Ipopt)").Def(opt.driver)
-          .Allowed({"nlopt:LD_SLSQP", "nlopt:LD_MMA", "nlopt:LD_CCSAQ", "nlopt:LN_COBYLA", "nlopt:LN_BOBYQA", "ipopt"}),
+      K("optimize.driver", T::kEnum, "optimisation algorithm (NLopt or Ipopt)")
+          .Allowed({"nlopt:LD_SLSQP", "nlopt:LD_MMA", "nlopt:LD_CCSAQ", "nlopt:LN_COBYLA", "nlopt:LN_BOBYQA", "ipopt"}).Field(F(optimize.driver)),
       K("optimize.compare_driver", T::kEnum, "second driver run from the same start; the two results are compared (none: no second run)")
-          .Def("none").Allowed({"none", "nlopt:LD_SLSQP", "nlopt:LD_MMA", "nlopt:LD_CCSAQ", "nlopt:LN_COBYLA", "nlopt:LN_BOBYQA", "ipopt"}),
-      K("optimize.objective", T::kEnum, "functional minimised, normalised by its start value").Def(opt.objective)
-          .Allowed({"mass", "ks_stress", "kt", "force_harmonic"}),
-      K("optimize.stress", T::kEnum, "stress of the KS aggregate over the solid nodes (extrapolated from the Barlow points)").Def(opt.stress)
-          .Allowed({"von_mises", "max_principal"}),
-      K("optimize.ks_rho", T::kDouble, "KS aggregation parameter rho (g = sigma / max sigma of the start)").Def(Num(opt.ks_rho))
-          .Units("-").Min(Incl(1)).Max(Incl(1000)),
+          .Def("none").Allowed({"none", "nlopt:LD_SLSQP", "nlopt:LD_MMA", "nlopt:LD_CCSAQ", "nlopt:LN_COBYLA", "nlopt:LN_BOBYQA", "ipopt"})
+          .Store([](RunConfig& c, const YAML::Node& n) { c.optimize.compare_driver = n.Scalar() == "none" ? "" : n.Scalar(); },
+                 [](const RunConfig& c) { return YAML::Node(c.optimize.compare_driver); }),
+      K("optimize.objective", T::kEnum, "functional minimised, normalised by its start value")
+          .Allowed({"mass", "ks_stress", "kt", "force_harmonic"}).Field(F(optimize.objective)),
+      K("optimize.stress", T::kEnum, "stress of the KS aggregate over the solid nodes (extrapolated from the Barlow points)")
+          .Allowed({"von_mises", "max_principal"}).Field(F(optimize.stress)),
+      K("optimize.ks_rho", T::kDouble, "KS aggregation parameter rho (g = sigma / max sigma of the start)")
+          .Units("-").Min(Incl(1)).Max(Incl(1000)).Field(F(optimize.ks_rho)),
       K("optimize.max_evaluations", T::kInt, "design evaluations of one driver run (gradient points not counted)")
-          .Def(std::to_string(opt.max_evaluations)).Units("-").Min(Incl(1)).Max(Incl(100000)),
+          .Units("-").Min(Incl(1)).Max(Incl(100000)).Field(F(optimize.max_evaluations)),
       K("optimize.ftol_rel", T::kDouble, "NLopt: stop when a step changes f by less than ftol_rel |f|")
-          .Def(Num(opt.ftol_rel)).Units("-").Min(Excl(0)).Max(Incl(0.1)),
+          .Units("-").Min(Excl(0)).Max(Incl(0.1)).Field(F(optimize.ftol_rel)),
       K("optimize.ipopt_tol", T::kDouble,
         "Ipopt's tol on its scaled NLP error (finite-difference gradients keep the dual infeasibility near 1e-4)")
-          .Def(Num(opt.ipopt_tol)).Units("-").Min(Excl(0)).Max(Incl(0.1)),
-      K("optimize.xtol_rel", T::kDouble, "NLopt: stop when every scaled variable moves less than this").Def(Num(opt.xtol_rel))
-          .Units("-").Min(Incl(0)).Max(Incl(0.1)),
+          .Units("-").Min(Excl(0)).Max(Incl(0.1)).Field(F(optimize.ipopt_tol)),
+      K("optimize.xtol_rel", T::kDouble, "NLopt: stop when every scaled variable moves less than this")
+          .Units("-").Min(Incl(0)).Max(Incl(0.1)).Field(F(optimize.xtol_rel)),
       K("optimize.constraint_tolerance", T::kDouble, "feasibility tolerance of the final check; every inequality is also tightened by it (an accepted design meets each limit)")
-          .Def(Num(opt.constraint_tolerance)).Units("-").Min(Excl(0)).Max(Incl(0.1)),
-      K("optimize.gradient.scheme", T::kEnum, "finite differences of every functional").Def(opt.gradient_scheme)
-          .Allowed({"central", "forward"}),
+          .Units("-").Min(Excl(0)).Max(Incl(0.1)).Field(F(optimize.constraint_tolerance)),
+      K("optimize.gradient.scheme", T::kEnum, "finite differences of every functional")
+          .Allowed({"central", "forward"}).Field(F(optimize.gradient_scheme)),
       K("optimize.gradient.step", T::kDouble, "finite-difference step as a fraction of each variable's bound range")
-          .Def(Num(opt.gradient_step)).Units("-").Min(Excl(0)).Max(Incl(0.1)),
+          .Units("-").Min(Excl(0)).Max(Incl(0.1)).Field(F(optimize.gradient_step)),
       K("optimize.gradient.analytic_frequencies", T::kBool,
         "central scheme: wet-frequency gradients by d lambda = psi^T (dK - lambda dM) psi (no eigen-solve at the perturbed points)")
-          .Def(Bool(opt.analytic_frequencies)),
+          .Field(F(optimize.analytic_frequencies)),
       K("optimize.gradient.threads", T::kInt, "design points evaluated at once (OpenMP); 0 = OMP_NUM_THREADS or all cores")
-          .Def(std::to_string(opt.threads)).Units("-").Min(Incl(0)).Max(Incl(256)),
+          .Units("-").Min(Incl(0)).Max(Incl(256)).Field(F(optimize.threads)),
       K("optimize.kt.mode", T::kEnum, "thrust constraint: band |K_T/K_T* - 1| <= tolerance, minimum K_T >= K_T*, equal, off")
-          .Def(opt.kt_mode).Allowed({"off", "band", "minimum", "equal"}),
-      K("optimize.kt.tolerance", T::kDouble, "relative half-width of the K_T band").Def(Num(opt.kt_tolerance)).Units("-")
-          .Min(Excl(0)).Max(Incl(0.5)),
-      K("optimize.kt.target", T::kDouble, "K_T*; 0 = the start's K_T").Def(Num(opt.kt_target)).Units("-").Min(Incl(0)).Max(Incl(2)),
+          .Allowed({"off", "band", "minimum", "equal"}).Field(F(optimize.kt_mode)),
+      K("optimize.kt.tolerance", T::kDouble, "relative half-width of the K_T band").Units("-")
+          .Min(Excl(0)).Max(Incl(0.5)).Field(F(optimize.kt_tolerance)),
+      K("optimize.kt.target", T::kDouble, "K_T*; 0 = the start's K_T").Units("-").Min(Incl(0)).Max(Incl(2)).Field(F(optimize.kt_target)),
       K("optimize.ks_stress.max_ratio", T::kDouble, "KS stress at most this times the start's; 0 = no constraint")
-          .Def(Num(opt.ks_max_ratio)).Units("-").Min(Incl(0)).Max(Incl(100)),
+          .Units("-").Min(Incl(0)).Max(Incl(100)).Field(F(optimize.ks_max_ratio)),
       K("optimize.mass.max_ratio", T::kDouble, "blade mass at most this times the start's; 0 = no constraint")
-          .Def(Num(opt.mass_max_ratio)).Units("-").Min(Incl(0)).Max(Incl(100)),
+          .Units("-").Min(Incl(0)).Max(Incl(100)).Field(F(optimize.mass_max_ratio)),
       K("optimize.force_harmonic.enabled", T::kBool, "compute a harmonic of the unsteady forces in flow.wake_file (unsteady.*)")
-          .Def(Bool(opt.force_enabled)),
-      K("optimize.force_harmonic.order", T::kInt, "shaft order k of the harmonic (Z = blade rate)").Def(std::to_string(opt.force_order))
-          .Units("-").Min(Incl(1)).Max(Incl(60)),
+          .Field(F(optimize.force_enabled)),
+      K("optimize.force_harmonic.order", T::kInt, "shaft order k of the harmonic (Z = blade rate)")
+          .Units("-").Min(Incl(1)).Max(Incl(60)).Field(F(optimize.force_order)),
       K("optimize.force_harmonic.component", T::kEnum, "force or moment coefficient, ship frame (K_Fx = -K_T)")
-          .Def(opt.force_component).Allowed(EnumNames(kForceComponentNames)),
-      K("optimize.force_harmonic.bearing", T::kBool, "all blades (bearing force) or the key blade").Def(Bool(opt.force_bearing)),
+          .Allowed(EnumNames(kForceComponentNames)).Field(F(optimize.force_component)),
+      K("optimize.force_harmonic.bearing", T::kBool, "all blades (bearing force) or the key blade").Field(F(optimize.force_bearing)),
       K("optimize.force_harmonic.max_ratio", T::kDouble, "harmonic at most this times the start's; 0 = no constraint")
-          .Def(Num(opt.force_max_ratio)).Units("-").Min(Incl(0)).Max(Incl(100)),
+          .Units("-").Min(Incl(0)).Max(Incl(100)).Field(F(optimize.force_max_ratio)),
       K("optimize.frequencies.enabled", T::kBool, "frequency windows between excitation orders for the tracked wet modes")
-          .Def(Bool(opt.frequencies)),
+          .Field(F(optimize.frequencies)),
       K("optimize.frequencies.modes", T::kDoubleList, "tracked wet modes (1-based numbers at the start; followed by MAC)")
-          .Def("[1]").Units("-").Min(Incl(1)).Max(Incl(50)),
-      K("optimize.frequencies.margin", T::kDouble, "separation |f - f_e| / f_e kept from every excitation").Def(Num(opt.margin))
-          .Units("-").Min(Incl(0)).Max(Excl(0.5)),
+          .Units("-").Min(Incl(1)).Max(Incl(50)).Field(F(optimize.modes)),
+      K("optimize.frequencies.margin", T::kDouble, "separation |f - f_e| / f_e kept from every excitation")
+          .Units("-").Min(Incl(0)).Max(Excl(0.5)).Field(F(optimize.margin)),
       K("optimize.frequencies.shaft_orders", T::kDoubleList, "shaft orders k (k n: what one blade sees in the wake)")
-          .Def("[1, 2]").Units("-").Min(Incl(1)).Max(Incl(200)),
+          .Units("-").Min(Incl(1)).Max(Incl(200)).Field(F(optimize.shaft_orders)),
       K("optimize.frequencies.blade_orders", T::kDoubleList, "blade-rate orders k (k Z n: bearing forces, hull pressure)")
-          .Def("[1, 2, 3, 4]").Units("-").Min(Incl(1)).Max(Incl(50)),
-      K("optimize.frequencies.rpm_min", T::kDouble, "lowest shaft speed of the operating range; 0 = flow.rpm").Def("0")
-          .Units("rev/min").Min(Incl(0)).Max(Incl(kMaxRpm)),
-      K("optimize.frequencies.rpm_max", T::kDouble, "highest shaft speed of the operating range; 0 = flow.rpm").Def("0")
-          .Units("rev/min").Min(Incl(0)).Max(Incl(kMaxRpm)),
+          .Units("-").Min(Incl(1)).Max(Incl(50)).Field(F(optimize.blade_orders)),
+      K("optimize.frequencies.rpm_min", T::kDouble, "lowest shaft speed of the operating range; 0 = flow.rpm")
+          .Units("rev/min").Min(Incl(0)).Max(Incl(kMaxRpm)).Field(F(optimize.rpm_min)),
+      K("optimize.frequencies.rpm_max", T::kDouble, "highest shaft speed of the operating range; 0 = flow.rpm")
+          .Units("rev/min").Min(Incl(0)).Max(Incl(kMaxRpm)).Field(F(optimize.rpm_max)),
       K("optimize.variables", T::kVariableList,
         "design variables: {name, quantity: " + JoinedNames<BladeQuantity>("|") + "|youngs_modulus, index (station, -1 = all),"
         " mode: " + JoinedNames<BladeVariable::Mode>("|") + " (offset growing from 0 at the root to x at the tip), lower, upper}; bounds: an offset"
         " within the width of its quantity's range (rake_over_D [-1, 1]: [-2, 2]), a blade scale in [0, 10], E times"
         " its scale in the range of material.youngs_modulus")
           .Note("required for optimize"),
-      K("output.vtu", T::kBool, "write panels.vtu and solid.vtu").Def(Bool(output.vtu)),
+      K("output.vtu", T::kBool, "write panels.vtu and solid.vtu").Field(F(output.vtu)),
       K("output.cp_radii", T::kDoubleList, "r/R of the chordwise Cp table cp_chordwise.csv (open_water; nearest strip)")
-          .Def(NumList(output.cp_radii)).Units("-").Min(Incl(0)).Max(Incl(1)),
+          .Units("-").Min(Incl(0)).Max(Incl(1)).Field(F(output.cp_radii)),
       K("output.reference_csv", T::kString,
         "reference open-water CSV (columns J, KTP|KT_total, KQP|10KQ_total, eta0) overlaid on open_water.png, relative to the case file")
           .Note("none"),
   };
   return s;
 }
+#undef F
 
 struct Column {
   std::string title;

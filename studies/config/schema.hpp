@@ -7,16 +7,26 @@
 /// and range before the parametrization structs see it. `hydroflex schema [--markdown]` prints the
 /// table; nothing else documents the keys, so the documentation cannot drift from the code.
 ///
-/// Defaults are taken from the in-class defaults of the parametrization structs (PropellerParams,
-/// FoilParams, MeshOptions) when the table is built, so they have a single source.
+/// Each default has one source: the in-class value of the struct field the key is stored in
+/// (RunConfig's module option structs: MeshOptions, SteadyOptions, PropellerEvaluationOptions, ...;
+/// the parametrization's PropellerParams and FoilParams), read when the table is built. A key bound
+/// to its field (KeySpec::store, value) needs no other code: the loader stores a value given in the
+/// file there, and the resolved configuration reads it back.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+namespace YAML {
+class Node;
+}
+
 namespace hf {
+
+struct RunConfig;
 
 /// Value type of a schema key.
 enum class KeyType { kInt, kDouble, kBool, kString, kEnum, kDoubleList, kVariableList };
@@ -50,6 +60,13 @@ struct KeySpec {
   bool even = false;                 ///< integers: must be even
   std::vector<std::string> allowed;  ///< enum: the allowed strings
   std::string description;           ///< one line
+  bool integers = false;             ///< lists: whole numbers only
+  /// The field of RunConfig the key is stored in (set by the schema's Field builder; empty for the
+  /// keys the loader reads itself: case.name, geometry, files, design variables). `store` writes a
+  /// value given in the file (already checked against type and range), `value` gives the field's
+  /// value as YAML (the resolved configuration).
+  std::function<void(RunConfig&, const YAML::Node&)> store;
+  std::function<YAML::Node(const RunConfig&)> value;
 
   /// The allowed range as text: "[1, 12]", "(0, inf)", "even, >= 4", "(hub_ratio, 1]", or the enum
   /// values joined by '|'. Empty when unrestricted.

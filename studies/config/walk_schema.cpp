@@ -92,6 +92,11 @@ void Loader::CheckList(const KeySpec& spec, const YAML::Node& value, const std::
       }
     }
     CheckNumber(spec, value[i], path + "[" + std::to_string(i) + "]", false);
+    if (spec.integers) {  // mode numbers and orders (the range check above has bounded them)
+      const double v = *ParseDoubleText(value[i].Scalar());
+      if (v != std::round(v))
+        throw Fail(value[i], path + "[" + std::to_string(i) + "]", "expected a whole number, got " + FormatNumber(v));
+    }
   }
 }
 

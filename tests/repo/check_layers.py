@@ -8,7 +8,9 @@ Checks, over every tracked .cpp/.hpp outside tests/:
   2. solver/bem and solver/fem do not include each other; they meet only in solver/coupling;
   3. optimizer/ includes nothing from solver/bem or solver/fem directly (it reaches the solvers
      through solver/coupling/propeller_evaluation.hpp);
-  4. studies/config includes no solver and no optimizer header;
+  4. studies/config includes no solver and no optimizer header but the solvers' option headers
+     (solver/*/*_options.hpp: structs with in-class defaults, no code), and an option header
+     includes no solver header but other option headers, so the configuration links no solver;
   5. the BEM's internal shaft speed kSolverRps is named only inside solver/bem;
   6. no source file is longer than 600 lines.
 Prints every violation with file:line and exits 1 when there is one.
@@ -73,6 +75,9 @@ def check(root):
             if not m:
                 continue
             target = os.path.dirname(m.group(1))
+            if rel.startswith("solver") and rel.endswith("_options.hpp") and target.startswith("solver") \
+                    and not m.group(1).endswith("_options.hpp"):
+                problems.append(f"{rel}:{number}: includes {m.group(1)} (an option header includes option headers only)")
             if not target or target == folder or layer(target) is None:
                 continue
             edges.setdefault((folder, target), f"{rel}:{number}")
@@ -83,8 +88,10 @@ def check(root):
                 problems.append(f"{where} (the optimiser reaches the solvers through solver/coupling)")
             if {folder, target} == {"solver/bem", "solver/fem"}:
                 problems.append(f"{where} (BEM and FEM meet only in solver/coupling)")
-            if folder == "studies/config" and target.startswith(("solver", "optimizer")):
+            option_header = target.startswith("solver") and m.group(1).endswith("_options.hpp")
+            if folder == "studies/config" and target.startswith(("solver", "optimizer")) and not option_header:
                 problems.append(f"{where} (the configuration links no solver)")
+
     for (a, b), where in sorted(edges.items()):
         if (b, a) in edges and a < b:
             problems.append(f"{a} and {b} include each other ({where}, {edges[(b, a)]})")
@@ -103,15 +110,20 @@ def self_test():
         write("parametrization/geometry/b.hpp", '#include "parametrization/core/a.hpp"\n')
         write("optimizer/propeller/c.cpp", '#include "solver/fem/assembler.hpp"\n')
         write("solver/fem/d.cpp", '#include "solver/bem/kernels.hpp"\n')
-        write("studies/config/e.cpp", '#include "solver/bem/steady_solver.hpp"\n')
+        write("studies/config/e.cpp", '#include "solver/bem/steady_solver.hpp"\n#include "solver/bem/bem_options.hpp"\n')
+        write("solver/fem/h_options.hpp", '#include "solver/fem/assembler.hpp"\n')
+        write("studies/config/i.cpp", '#include "solver/bem/bem_options.hpp"\n')
         write("solver/coupling/f.cpp", "constexpr double kSolverRps = 10.0;\n")
         write("studies/app/g.cpp", "int x;\n" * (MAX_LINES + 1))
         found = "\n".join(check(tmp))
         expected = ["a.hpp:1: includes parametrization/geometry/b.hpp (a higher layer)",
                     "include each other", "the optimiser reaches the solvers",
-                    "BEM and FEM meet only", "the configuration links no solver",
+                    "BEM and FEM meet only", "e.cpp:1: includes solver/bem/steady_solver.hpp (the configuration links no solver)",
+                    "an option header includes option headers only",
                     "f.cpp:1: kSolverRps outside solver/bem", f"g.cpp: {MAX_LINES + 1} lines"]
         missed = [e for e in expected if e not in found]
+        if "i.cpp" in found:
+            missed.append("(false alarm) studies/config may include an option header")
         for e in missed:
             print(f"self-test: the check missed: {e}")
         return 1 if missed else 0

@@ -157,11 +157,11 @@ TEST(OpenWaterConfig, NewKeysHaveTheirDocumentedDefaults) {
   // A case that gives none of them gets the defaults, and the resolved YAML loads back to the same.
   const RunConfig cfg = LoadRunConfigFromString(test::kPropellerCase, "p.yaml");
   EXPECT_EQ(cfg.flow.advance_ratios, (std::vector<double>{0.5, 0.6, 0.7, 0.833, 0.9, 1.0, 1.1}));
-  EXPECT_EQ(cfg.flow.density, 1000.0);
-  EXPECT_EQ(cfg.bem.kutta, KuttaKind::kPressure);
-  EXPECT_EQ(cfg.bem.friction_coefficient, 0.004);
-  EXPECT_EQ(cfg.bem.kutta_tolerance, 1e-3);
-  EXPECT_EQ(cfg.bem.kutta_max_iterations, 20);
+  EXPECT_EQ(cfg.evaluation.bem.rho, 1000.0);
+  EXPECT_EQ(cfg.evaluation.bem.kutta, KuttaCondition::kPressure);
+  EXPECT_EQ(cfg.evaluation.bem.friction_coefficient, 0.004);
+  EXPECT_EQ(cfg.evaluation.bem.kutta_tolerance, 1e-3);
+  EXPECT_EQ(cfg.evaluation.bem.kutta_max_iterations, 20);
   EXPECT_EQ(cfg.output.cp_radii, (std::vector<double>{0.3, 0.7, 0.9}));
   EXPECT_TRUE(cfg.output.reference_csv.empty());
   const RunConfig again = LoadRunConfigFromString(ResolvedYaml(cfg), "resolved.yaml");
@@ -170,8 +170,8 @@ TEST(OpenWaterConfig, NewKeysHaveTheirDocumentedDefaults) {
   // Given values are read; a friction coefficient out of range is an error.
   const RunConfig m = LoadRunConfigFromString(
       test::kPropellerCase + "bem: {kutta: morino, friction_coefficient: 0}\nflow: {advance_ratios: [0.7]}\n", "p.yaml");
-  EXPECT_EQ(m.bem.kutta, KuttaKind::kMorino);
-  EXPECT_EQ(m.bem.friction_coefficient, 0.0);
+  EXPECT_EQ(m.evaluation.bem.kutta, KuttaCondition::kMorino);
+  EXPECT_EQ(m.evaluation.bem.friction_coefficient, 0.0);
   EXPECT_EQ(m.flow.advance_ratios, (std::vector<double>{0.7}));
   EXPECT_THROW(LoadRunConfigFromString(test::kPropellerCase + "bem: {friction_coefficient: 0.1}\n", "p.yaml"), ConfigError);
   // open_water needs a propeller.

@@ -163,7 +163,7 @@ TEST(Schema, NameTablesReadBothWays) {
   EXPECT_EQ(FromName(kThicknessReferenceNames, "diameter"), std::optional<bool>(true));
   EXPECT_EQ(FromName(kForceComponentNames, "K_Mx"), std::optional<int>(3));
   EXPECT_EQ(FindKey("geometry.kind")->allowed, EnumNames<GeometryKind>());
-  EXPECT_EQ(FindKey("bem.kutta")->allowed, EnumNames<KuttaKind>());
+  EXPECT_EQ(FindKey("bem.kutta")->allowed, EnumNames<KuttaCondition>());
   try {
     ParseFeElement("hex27", "mesh.fe.element");
     ADD_FAILURE() << "hex27 parsed";
