@@ -24,20 +24,10 @@
 #include <string>
 #include <vector>
 
+#include "optimizer/propeller/design_options.hpp"
+
 namespace hf {
 
-struct FrequencyWindowSetup {
-  std::vector<int> shaft_orders = {1, 2};        ///< k of k n
-  std::vector<int> blade_orders = {1, 2, 3, 4};  ///< k of k Z n
-  int blades = 3;
-  double margin = 0.10;                          ///< m, relative to the excitation frequency
-  double rpm = 1050, rpm_min = 1050, rpm_max = 1050;
-  std::vector<int> tracked_modes = {1};          ///< 1-based mode numbers at the start
-  /// Sorted unique excitation orders e (multiples of n).
-  std::vector<int> Orders() const;
-  /// Throws hf::InputError (key "optimize.frequencies.*") for bad values.
-  void Validate() const;
-};
 
 /// The window of one tracked mode.
 struct FrequencyWindow {

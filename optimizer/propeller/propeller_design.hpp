@@ -38,55 +38,17 @@
 #include "parametrization/meshing/panel_mesh.hpp"
 #include "parametrization/meshing/solid_mesh.hpp"
 #include "solver/coupling/propeller_evaluation.hpp"
+#include "optimizer/propeller/design_options.hpp"
 
 namespace hf {
 
-/// Which stress the aggregate uses.
-enum class StressMeasure { kVonMises, kMaxPrincipal };
 
-/// A design variable of the propeller problem: a blade variable (offset or scale of a radial
-/// distribution, design_vector.hpp) or a scale factor on Young's modulus.
-struct PropellerVariable {
-  std::string name;
-  bool youngs_modulus = false;  ///< true: x scales E (initial 1); else `blade` applies
-  BladeVariable blade;          ///< quantity, control index (-1 = all), offset or scale mode
-  double lower = -1.0, upper = 1.0;
-  double initial() const { return youngs_modulus ? 1.0 : blade.initial(); }
-};
 
 /// A blade variable (quantity, station index or -1, mode) with bounds; and a scale of E.
 PropellerVariable BladeDesignVariable(std::string name, BladeQuantity quantity, int index, BladeVariable::Mode mode,
                                       double lower, double upper);
 PropellerVariable YoungsModulusVariable(std::string name, double lower, double upper);
 
-/// Force harmonic of the unsteady BEM used as a functional.
-struct ForceHarmonicSetup {
-  bool enabled = false;
-  bool bearing = true;       ///< all blades (bearing force) or the key blade
-  int component = 0;         ///< 0..5: K_Fx, K_Fy, K_Fz, K_Mx, K_My, K_Mz (ship frame)
-  int order = 3;             ///< shaft order k of the harmonic (Z = blade rate)
-  UnsteadyOptions unsteady;  ///< step, revolutions, tolerance, BEM options
-  std::shared_ptr<const WakeField> wake;
-};
-
-/// Everything the evaluation of a design needs besides x.
-struct PropellerDesignSetup {
-  PropellerParams baseline;
-  MeshOptions mesh;
-  std::vector<PropellerVariable> variables;
-  double youngs_modulus = 75e9, poisson_ratio = 0.33, density = 2800.0;  ///< material [Pa, -, kg/m^3]
-  double rpm = 1050.0;          ///< design shaft speed [rev/min], > 0
-  double advance_ratio = 0.833; ///< J
-  SteadyOptions bem;            ///< rho = fluid density; kutta_tolerance is tightened to <= 1e-8
-  bool spin_softening = true, stress_stiffening = true;
-  int modes = 6;                ///< wet modes computed at every evaluation
-  StressMeasure stress = StressMeasure::kVonMises;
-  double ks_rho = 50.0;         ///< KS aggregation parameter
-  double stress_reference = 1e6;  ///< sigma_ref [Pa] of g = sigma / sigma_ref
-  ForceHarmonicSetup force;
-  /// Throws hf::InputError (key "optimize.variables[i]...") for an invalid variable.
-  void Validate() const;
-};
 
 /// Wall time of each stage of one evaluation [s].
 struct DesignTimings {

@@ -38,43 +38,13 @@
 #include "optimizer/propeller/frequency_windows.hpp"
 #include "optimizer/core/problem.hpp"
 #include "optimizer/propeller/propeller_design.hpp"
+#include "optimizer/propeller/design_options.hpp"
 
 namespace hf {
 
-/// The functionals a problem can minimise or constrain. A cavitation measure (e.g. the cavity
-/// area or volume of the sheet-cavitation BEM) belongs here once that solver exists.
-enum class DesignFunctional { kMass, kKsStress, kThrust, kForceHarmonic };
 DesignFunctional ParseDesignFunctional(const std::string& name, const std::string& key);
 std::string ToString(DesignFunctional f);
 
-struct ThrustConstraint {
-  enum class Mode { kOff, kBand, kMinimum, kEqual } mode = Mode::kOff;
-  double target = 0;       ///< K_T*; 0 = the start's K_T
-  double tolerance = 0.01; ///< band half-width, relative
-};
-
-struct GradientSetup {
-  bool central = true;
-  double step = 1e-3;               ///< fraction of each variable's bound range
-  bool analytic_frequencies = true;
-  int threads = 0;                  ///< design points evaluated at once; 0 = OpenMP default
-};
-
-struct PropellerProblemSetup {
-  PropellerDesignSetup design;
-  DesignFunctional objective = DesignFunctional::kMass;
-  ThrustConstraint kt;
-  double ks_max_ratio = 0;      ///< 0 = no stress constraint
-  double mass_max_ratio = 0;    ///< 0 = none
-  double force_max_ratio = 0;   ///< 0 = none
-  bool frequencies = false;     ///< frequency windows
-  FrequencyWindowSetup windows;
-  GradientSetup gradient;
-  /// Every inequality is tightened to g + guard <= 0, so that a design accepted by the drivers'
-  /// feasibility tolerance (set it to that tolerance) still meets each limit itself: the K_T band,
-  /// the stress ratio and the full frequency margin. >= 0.
-  double constraint_guard = 0;
-};
 
 /// One evaluation as the problem saw it (for history.csv and the progress line).
 struct PropellerEvaluationRecord {

@@ -19,7 +19,7 @@ constexpr double kFemBytesPerDof = 10e3;   ///< sparse K, M, K_sigma and the CHO
 
 /// Designs an optimisation evaluates at once.
 double ParallelDesigns(const RunConfig& c) {
-  if (c.optimize.threads > 0) return c.optimize.threads;
+  if (c.optimize.problem.gradient.threads > 0) return c.optimize.problem.gradient.threads;
   if (const char* env = std::getenv("OMP_NUM_THREADS")) {
     const int n = std::atoi(env);
     if (n > 0) return n;
@@ -68,7 +68,7 @@ MemoryEstimate EstimateMemory(const RunConfig& c, const CaseMeshes& m) {
     parts.emplace_back("FEM", fem);
     parts.emplace_back("steady BEM", steady);
     parts.emplace_back("added mass", hydro);
-    if (c.optimize.force_enabled) parts.emplace_back("unsteady BEM", unsteady);
+    if (c.optimize.problem.design.force.enabled) parts.emplace_back("unsteady BEM", unsteady);
     times = ParallelDesigns(c);
   }
   MemoryEstimate e;

@@ -63,7 +63,7 @@ Status OpenHistory(AnalysisContext& ctx, const PropellerProblem& problem, const 
   hist->jsonl = ctx.out_dir / "evaluations.jsonl";
   for (const DesignVariable& v : def.variables) hist->variables.push_back(v.name);
   for (const FrequencyWindow& w : problem.windows()) hist->tracked_modes.push_back(w.mode);
-  hist->tolerance = ctx.config.optimize.constraint_tolerance;
+  hist->tolerance = ctx.config.optimize.driver_options.constraint_tolerance;
   if (ctx.resume) {
     if (!std::filesystem::exists(hist->jsonl))
       return Status::Make(StatusCode::kInvalidInput, "--resume: " + hist->jsonl.string() + " does not exist: nothing to resume");
@@ -194,7 +194,7 @@ Status OptimizeAnalysis(AnalysisContext& ctx) {
   o["evaluations_computed"] = runs.computed;
   o["evaluations_replayed"] = runs.replayed;
 
-  const Json note = {{"objective", c.optimize.objective},
+  const Json note = {{"objective", ToName(c.optimize.problem.objective)},
                      {"objective_ratio", problem->Functional(fin.point, setup.objective) / problem->objective_reference()},
                      {"x", VectorJson(fin.x)}};
   const bool plotted = WriteOptimizationFiles(ctx, *problem, fin.point, fin.x, note);

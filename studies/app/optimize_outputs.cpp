@@ -38,7 +38,7 @@ std::string StressCsv(const RunConfig& c, const DesignPoint& p, const std::strin
   os << "# hydroflex " << HF_VERSION << ": nodal stress of the " << which << " design of case " << c.name
      << " under the steady centrifugal + hydrodynamic load (extrapolated from the Barlow points, averaged at shared nodes);"
         " side 0 face, 1 back, 2 leading edge, 3 trailing edge (outer nodes only)\n"
-     << "# stress: " << c.optimize.stress << "\n"
+     << "# stress: " << ToName(c.optimize.problem.design.stress) << "\n"
      << "node,r_over_R,x_over_c,side,x_m,y_m,z_m,stress_pa\n";
   for (std::size_t a = 0; a < p.solid.nodes.size(); ++a) {
     const Eigen::Vector3d& q = p.solid.node_param[a];
@@ -154,8 +154,8 @@ bool WriteOptimizationFiles(const AnalysisContext& ctx, const PropellerProblem& 
   WriteCsvAtomically(ctx.out_dir / "stress_start.csv", StressCsv(c, start, "start"));
   WriteCsvAtomically(ctx.out_dir / "stress_final.csv", StressCsv(c, fin, "optimised"));
   if (c.output.vtu) {
-    WriteDesignVtu(ctx.out_dir / "solid_start.vtu", start, c.optimize.stress);
-    WriteDesignVtu(ctx.out_dir / "solid_final.vtu", fin, c.optimize.stress);
+    WriteDesignVtu(ctx.out_dir / "solid_start.vtu", start, ToName(c.optimize.problem.design.stress));
+    WriteDesignVtu(ctx.out_dir / "solid_final.vtu", fin, ToName(c.optimize.problem.design.stress));
   }
   WriteFileAtomically(ctx.out_dir / "best_design.yaml", BestDesignYaml(c, fin, note));
   return RunPlotScript("optimization.py", {ctx.out_dir.string(), "--title=" + c.name}, ctx.out_dir,

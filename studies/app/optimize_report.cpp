@@ -80,7 +80,7 @@ Json VariableChangesJson(const ProblemDefinition& def, const Eigen::VectorXd& x0
 Json ProblemJson(const RunConfig& c, const PropellerProblem& problem, const ProblemDefinition& def) {
   const PropellerProblemSetup& setup = problem.setup();
   Json o;
-  o["objective"] = c.optimize.objective;
+  o["objective"] = ToName(c.optimize.problem.objective);
   o["objective_start_value"] = problem.objective_reference();
   o["model"] = "rigid-blade steady BEM loads (no deformed-blade iteration), mesher's wake panels (no re-panelling), lumped added mass "
                "(key blade, all blades in phase, frozen wake), prestress of centrifugal + mean hydrodynamic load, Coriolis neglected";
@@ -111,7 +111,7 @@ Json ProblemJson(const RunConfig& c, const PropellerProblem& problem, const Prob
 void ReportStart(std::ostream& out, const RunConfig& c, const PropellerProblem& problem, const ProblemDefinition& def) {
   const DesignPoint& start = problem.start();
   out << "  optimize    : " << def.n() << " variables, " << def.m() << " inequality and " << def.p() << " equality constraints; objective "
-      << c.optimize.objective << "\n                start: K_T " << Fmt(start.kt, 6) << ", mass " << Fmt(start.mass, 5) << " kg, max stress "
+      << ToName(c.optimize.problem.objective) << "\n                start: K_T " << Fmt(start.kt, 6) << ", mass " << Fmt(start.mass, 5) << " kg, max stress "
       << Fmt(start.max_stress, 4) << " Pa, wet f " << Fmt(start.frequencies_hz.size() ? start.frequencies_hz[0] : 0.0, 5) << " Hz ("
       << Fmt(start.frequencies_hz.size() ? start.frequencies_hz[0] / (c.flow.rpm / 60) : 0.0, 4) << " shaft orders); one evaluation "
       << Fmt(start.timings.Total(), 3) << " s\n";
@@ -206,7 +206,7 @@ void ReportResult(const AnalysisContext& ctx, const PropellerProblem& problem, c
   const DesignPoint& start = problem.start();
   const DesignPoint& fin = final_design.point;
   const double ks_start = problem.Functional(start, DesignFunctional::kKsStress), ks_final = problem.Functional(fin, DesignFunctional::kKsStress);
-  ctx.out << "  result      : " << final_design.which << ": objective " << c.optimize.objective << " x "
+  ctx.out << "  result      : " << final_design.which << ": objective " << ToName(c.optimize.problem.objective) << " x "
           << Fmt(problem.Functional(fin, setup.objective) / problem.objective_reference(), 6)
           << ", K_T " << Signed(100 * (fin.kt / start.kt - 1), 3) << " %, KS stress " << Signed(100 * (ks_final / ks_start - 1), 3)
           << " %, mass " << Signed(100 * (fin.mass / start.mass - 1), 3) << " %\n";

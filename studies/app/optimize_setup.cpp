@@ -1,19 +1,17 @@
 #include "studies/app/optimize_setup.hpp"
 
 #include "parametrization/geometry/blade_variable.hpp"
-#include "studies/config/enum_names.hpp"
 
 namespace hf {
 
 PropellerProblemSetup MakeProblemSetup(const RunConfig& c) {
-  const OptimizeConfig& o = c.optimize;
-  PropellerProblemSetup s;
+  PropellerProblemSetup s = c.optimize.problem;  // optimize.*: functionals, constraints, windows, gradient
   PropellerDesignSetup& d = s.design;
   d.baseline = *c.propeller;
   d.mesh = c.mesh;
-  for (std::size_t i = 0; i < o.variables.size(); ++i) {
+  for (std::size_t i = 0; i < c.optimize.variables.size(); ++i) {
     // The loader has checked the names, modes and bounds against the blade.
-    const OptimizeVariableConfig& v = o.variables[i];
+    const OptimizeVariableConfig& v = c.optimize.variables[i];
     if (v.quantity == "youngs_modulus") {
       d.variables.push_back(YoungsModulusVariable(v.name, v.lower, v.upper));
     } else {
@@ -31,47 +29,19 @@ PropellerProblemSetup MakeProblemSetup(const RunConfig& c) {
   d.spin_softening = c.evaluation.spin_softening;
   d.stress_stiffening = c.evaluation.stress_stiffening;
   d.modes = c.evaluation.modal.num_modes;
-  d.stress = o.stress == "max_principal" ? StressMeasure::kMaxPrincipal : StressMeasure::kVonMises;
-  d.ks_rho = o.ks_rho;
-  d.force.enabled = o.force_enabled;
-  d.force.bearing = o.force_bearing;
-  d.force.component = FromName(kForceComponentNames, o.force_component).value_or(0);
-  d.force.order = o.force_order;
   d.force.unsteady = c.evaluation.unsteady;
   d.force.wake = c.flow.wake;
-  s.objective = ParseDesignFunctional(o.objective, "optimize.objective");
-  using TM = ThrustConstraint::Mode;
-  s.kt.mode = o.kt_mode == "band" ? TM::kBand : o.kt_mode == "minimum" ? TM::kMinimum : o.kt_mode == "equal" ? TM::kEqual : TM::kOff;
-  s.kt.tolerance = o.kt_tolerance;
-  s.kt.target = o.kt_target;
-  s.ks_max_ratio = o.ks_max_ratio;
-  s.mass_max_ratio = o.mass_max_ratio;
-  s.force_max_ratio = o.force_max_ratio;
-  s.frequencies = o.frequencies;
-  s.windows.shaft_orders = o.shaft_orders;
-  s.windows.blade_orders = o.blade_orders;
-  s.windows.margin = o.margin;
   s.windows.rpm = c.flow.rpm;
-  s.windows.rpm_min = o.rpm_min > 0 ? o.rpm_min : c.flow.rpm;
-  s.windows.rpm_max = o.rpm_max > 0 ? o.rpm_max : c.flow.rpm;
-  s.windows.tracked_modes = o.modes;
+  if (s.windows.rpm_min <= 0) s.windows.rpm_min = c.flow.rpm;  // 0 = the design rpm
+  if (s.windows.rpm_max <= 0) s.windows.rpm_max = c.flow.rpm;
   s.windows.blades = c.propeller->blades;
-  s.gradient.central = o.gradient_scheme == "central";
-  s.gradient.step = o.gradient_step;
-  s.gradient.analytic_frequencies = o.analytic_frequencies;
-  s.gradient.threads = o.threads;
-  s.constraint_guard = o.constraint_tolerance;
+  s.constraint_guard = c.optimize.driver_options.constraint_tolerance;
   return s;
 }
 
 DriverOptions MakeDriverOptions(const OptimizeConfig& o, const std::atomic<bool>* interrupt) {
-  DriverOptions dopt;
-  dopt.ftol_rel = o.ftol_rel;
-  dopt.xtol_rel = o.xtol_rel;
-  dopt.max_evaluations = o.max_evaluations;
-  dopt.max_iterations = o.max_evaluations;
-  dopt.ipopt_tol = o.ipopt_tol;
-  dopt.constraint_tolerance = o.constraint_tolerance;
+  DriverOptions dopt = o.driver_options;
+  dopt.max_iterations = o.driver_options.max_evaluations;
   dopt.interrupt = interrupt;
   return dopt;
 }

@@ -95,7 +95,7 @@ void Loader::CheckOptimizeNeeds(const RunConfig& cfg) const {
 
 /// optimize with the force harmonic: the unsteady BEM's steps, as CheckUnsteadySteps.
 void Loader::CheckForceHarmonicSteps(const RunConfig& cfg) const {
-  if (!(cfg.analysis == "optimize" && cfg.optimize.force_enabled)) return;
+  if (!(cfg.analysis == "optimize" && cfg.optimize.problem.design.force.enabled)) return;
   if (!StepDividesBladeSpacing(cfg.propeller->blades, cfg.evaluation.unsteady.step_deg))
     throw FailKey("unsteady.step_deg", "the step must divide the blade spacing 360/Z (force harmonic of the unsteady BEM)");
   if (!WakePanelIsOneStep(cfg))

@@ -12,18 +12,19 @@ namespace hf::config_detail {
 /// design variables.
 void Loader::CheckOptimize(RunConfig& cfg) const {
   OptimizeConfig& o = cfg.optimize;
+  const FrequencyWindowSetup& w = o.problem.windows;
   const double rpm = cfg.flow.rpm;
-  const double lo = o.rpm_min > 0 ? o.rpm_min : rpm, hi = o.rpm_max > 0 ? o.rpm_max : rpm;
-  if (o.frequencies && !(lo <= rpm && rpm <= hi)) {
+  const double lo = w.rpm_min > 0 ? w.rpm_min : rpm, hi = w.rpm_max > 0 ? w.rpm_max : rpm;
+  if (o.problem.frequencies && !(lo <= rpm && rpm <= hi)) {
     std::ostringstream os;
     os << "the operating range [" << lo << ", " << hi << "] rev/min must contain flow.rpm = " << rpm;
     throw FailKey(Has("optimize.frequencies.rpm_min") ? "optimize.frequencies.rpm_min" : "optimize.frequencies.rpm_max", os.str());
   }
   o.variables = BuildVariables(cfg);
-  const bool needs_force = o.objective == "force_harmonic" || o.force_max_ratio > 0;
+  const bool needs_force = o.problem.objective == DesignFunctional::kForceHarmonic || o.problem.force_max_ratio > 0;
   if (cfg.analysis == "optimize") {
     if (o.variables.empty()) throw Missing("optimize.variables");
-    if (needs_force && !o.force_enabled)
+    if (needs_force && !o.problem.design.force.enabled)
       throw FailKey("optimize.force_harmonic.enabled",
                     "the force-harmonic functional needs optimize.force_harmonic.enabled: true (and flow.wake_file)");
   }

@@ -20,7 +20,9 @@
 #include "parametrization/geometry/blade_geometry.hpp"
 #include "parametrization/meshing/mesh_options.hpp"
 #include "parametrization/flow/wake_field.hpp"
-#include "solver/coupling/coupling_options.hpp"  // option structs only: hf_config links no solver
+#include "optimizer/core/driver_options.hpp"  // option structs only: hf_config links no solver
+#include "optimizer/propeller/design_options.hpp"
+#include "solver/coupling/coupling_options.hpp"
 
 namespace hf {
 
@@ -103,34 +105,29 @@ struct OptimizeVariableConfig {
   double lower = 0.9, upper = 1.1;
 };
 
-/// Design optimisation (keys optimize.*; optimizer/propeller/propeller_problem.hpp).
+/// Design optimisation (keys optimize.*): the optimiser's own set-up structs. Where the case file's
+/// default differs from the library's, the constructor sets it (and the schema prints it).
 struct OptimizeConfig {
   std::string driver = "nlopt:LD_SLSQP";
-  std::string compare_driver;          ///< second driver from the same start ("" = none)
-  std::string objective = "mass";      ///< mass, ks_stress, kt, force_harmonic
-  std::string stress = "von_mises";    ///< von_mises or max_principal
-  double ks_rho = 50.0;
-  int max_evaluations = 80;
-  double ftol_rel = 1e-6, xtol_rel = 1e-6, constraint_tolerance = 1e-6;
-  double ipopt_tol = 1e-4;
-  std::string gradient_scheme = "central";  ///< central or forward
-  double gradient_step = 1e-3;
-  bool analytic_frequencies = true;
-  int threads = 0;
-  std::string kt_mode = "band";        ///< off, band, minimum, equal
-  double kt_tolerance = 0.01, kt_target = 0.0;
-  double ks_max_ratio = 0.0, mass_max_ratio = 0.0;
-  bool force_enabled = false;
-  int force_order = 3;
-  std::string force_component = "K_Fx";
-  bool force_bearing = true;
-  double force_max_ratio = 0.0;
-  bool frequencies = false;
-  std::vector<int> modes = {1};
-  double margin = 0.10;
-  std::vector<int> shaft_orders = {1, 2}, blade_orders = {1, 2, 3, 4};
-  double rpm_min = 0.0, rpm_max = 0.0;  ///< 0 = the design rpm
+  std::string compare_driver;  ///< second driver from the same start ("" = none)
+  /// Objective, constraints (kt, *_max_ratio), frequency windows (orders, margin, tracked modes,
+  /// rpm range: 0 = flow.rpm), gradient, and in `design` the stress measure, ks_rho and the force
+  /// harmonic. MakeProblemSetup (studies/app/optimize_setup.hpp) adds the blade, mesh, material,
+  /// operating point and solver options of the case.
+  PropellerProblemSetup problem;
+  /// Stopping rules and tolerances (max_iterations follows max_evaluations; constraint_tolerance
+  /// is also the problem's constraint_guard).
+  DriverOptions driver_options;
   std::vector<OptimizeVariableConfig> variables;
+
+  OptimizeConfig() {
+    problem.kt.mode = ThrustConstraint::Mode::kBand;
+    problem.windows.rpm_min = problem.windows.rpm_max = 0.0;
+    driver_options.ftol_rel = 1e-6;
+    driver_options.xtol_rel = 1e-6;
+    driver_options.max_evaluations = 80;
+    driver_options.ipopt_tol = 1e-4;
+  }
 };
 
 /// A validated case.

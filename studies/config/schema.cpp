@@ -317,63 +317,63 @@ std::vector<KeySpec> BuildSchema() {
           .Store([](RunConfig& c, const YAML::Node& n) { c.optimize.compare_driver = n.Scalar() == "none" ? "" : n.Scalar(); },
                  [](const RunConfig& c) { return YAML::Node(c.optimize.compare_driver); }),
       K("optimize.objective", T::kEnum, "functional minimised, normalised by its start value")
-          .Allowed({"mass", "ks_stress", "kt", "force_harmonic"}).Field(F(optimize.objective)),
+          .Field(F(optimize.problem.objective)),
       K("optimize.stress", T::kEnum, "stress of the KS aggregate over the solid nodes (extrapolated from the Barlow points)")
-          .Allowed({"von_mises", "max_principal"}).Field(F(optimize.stress)),
+          .Field(F(optimize.problem.design.stress)),
       K("optimize.ks_rho", T::kDouble, "KS aggregation parameter rho (g = sigma / max sigma of the start)")
-          .Units("-").Min(Incl(1)).Max(Incl(1000)).Field(F(optimize.ks_rho)),
+          .Units("-").Min(Incl(1)).Max(Incl(1000)).Field(F(optimize.problem.design.ks_rho)),
       K("optimize.max_evaluations", T::kInt, "design evaluations of one driver run (gradient points not counted)")
-          .Units("-").Min(Incl(1)).Max(Incl(100000)).Field(F(optimize.max_evaluations)),
+          .Units("-").Min(Incl(1)).Max(Incl(100000)).Field(F(optimize.driver_options.max_evaluations)),
       K("optimize.ftol_rel", T::kDouble, "NLopt: stop when a step changes f by less than ftol_rel |f|")
-          .Units("-").Min(Excl(0)).Max(Incl(0.1)).Field(F(optimize.ftol_rel)),
+          .Units("-").Min(Excl(0)).Max(Incl(0.1)).Field(F(optimize.driver_options.ftol_rel)),
       K("optimize.ipopt_tol", T::kDouble,
         "Ipopt's tol on its scaled NLP error (finite-difference gradients keep the dual infeasibility near 1e-4)")
-          .Units("-").Min(Excl(0)).Max(Incl(0.1)).Field(F(optimize.ipopt_tol)),
+          .Units("-").Min(Excl(0)).Max(Incl(0.1)).Field(F(optimize.driver_options.ipopt_tol)),
       K("optimize.xtol_rel", T::kDouble, "NLopt: stop when every scaled variable moves less than this")
-          .Units("-").Min(Incl(0)).Max(Incl(0.1)).Field(F(optimize.xtol_rel)),
+          .Units("-").Min(Incl(0)).Max(Incl(0.1)).Field(F(optimize.driver_options.xtol_rel)),
       K("optimize.constraint_tolerance", T::kDouble, "feasibility tolerance of the final check; every inequality is also tightened by it (an accepted design meets each limit)")
-          .Units("-").Min(Excl(0)).Max(Incl(0.1)).Field(F(optimize.constraint_tolerance)),
+          .Units("-").Min(Excl(0)).Max(Incl(0.1)).Field(F(optimize.driver_options.constraint_tolerance)),
       K("optimize.gradient.scheme", T::kEnum, "finite differences of every functional")
-          .Allowed({"central", "forward"}).Field(F(optimize.gradient_scheme)),
+          .Field(kGradientSchemeNames, F(optimize.problem.gradient.central)),
       K("optimize.gradient.step", T::kDouble, "finite-difference step as a fraction of each variable's bound range")
-          .Units("-").Min(Excl(0)).Max(Incl(0.1)).Field(F(optimize.gradient_step)),
+          .Units("-").Min(Excl(0)).Max(Incl(0.1)).Field(F(optimize.problem.gradient.step)),
       K("optimize.gradient.analytic_frequencies", T::kBool,
         "central scheme: wet-frequency gradients by d lambda = psi^T (dK - lambda dM) psi (no eigen-solve at the perturbed points)")
-          .Field(F(optimize.analytic_frequencies)),
+          .Field(F(optimize.problem.gradient.analytic_frequencies)),
       K("optimize.gradient.threads", T::kInt, "design points evaluated at once (OpenMP); 0 = OMP_NUM_THREADS or all cores")
-          .Units("-").Min(Incl(0)).Max(Incl(256)).Field(F(optimize.threads)),
+          .Units("-").Min(Incl(0)).Max(Incl(256)).Field(F(optimize.problem.gradient.threads)),
       K("optimize.kt.mode", T::kEnum, "thrust constraint: band |K_T/K_T* - 1| <= tolerance, minimum K_T >= K_T*, equal, off")
-          .Allowed({"off", "band", "minimum", "equal"}).Field(F(optimize.kt_mode)),
+          .Field(F(optimize.problem.kt.mode)),
       K("optimize.kt.tolerance", T::kDouble, "relative half-width of the K_T band").Units("-")
-          .Min(Excl(0)).Max(Incl(0.5)).Field(F(optimize.kt_tolerance)),
-      K("optimize.kt.target", T::kDouble, "K_T*; 0 = the start's K_T").Units("-").Min(Incl(0)).Max(Incl(2)).Field(F(optimize.kt_target)),
+          .Min(Excl(0)).Max(Incl(0.5)).Field(F(optimize.problem.kt.tolerance)),
+      K("optimize.kt.target", T::kDouble, "K_T*; 0 = the start's K_T").Units("-").Min(Incl(0)).Max(Incl(2)).Field(F(optimize.problem.kt.target)),
       K("optimize.ks_stress.max_ratio", T::kDouble, "KS stress at most this times the start's; 0 = no constraint")
-          .Units("-").Min(Incl(0)).Max(Incl(100)).Field(F(optimize.ks_max_ratio)),
+          .Units("-").Min(Incl(0)).Max(Incl(100)).Field(F(optimize.problem.ks_max_ratio)),
       K("optimize.mass.max_ratio", T::kDouble, "blade mass at most this times the start's; 0 = no constraint")
-          .Units("-").Min(Incl(0)).Max(Incl(100)).Field(F(optimize.mass_max_ratio)),
+          .Units("-").Min(Incl(0)).Max(Incl(100)).Field(F(optimize.problem.mass_max_ratio)),
       K("optimize.force_harmonic.enabled", T::kBool, "compute a harmonic of the unsteady forces in flow.wake_file (unsteady.*)")
-          .Field(F(optimize.force_enabled)),
+          .Field(F(optimize.problem.design.force.enabled)),
       K("optimize.force_harmonic.order", T::kInt, "shaft order k of the harmonic (Z = blade rate)")
-          .Units("-").Min(Incl(1)).Max(Incl(60)).Field(F(optimize.force_order)),
+          .Units("-").Min(Incl(1)).Max(Incl(60)).Field(F(optimize.problem.design.force.order)),
       K("optimize.force_harmonic.component", T::kEnum, "force or moment coefficient, ship frame (K_Fx = -K_T)")
-          .Allowed(EnumNames(kForceComponentNames)).Field(F(optimize.force_component)),
-      K("optimize.force_harmonic.bearing", T::kBool, "all blades (bearing force) or the key blade").Field(F(optimize.force_bearing)),
+          .Field(kForceComponentNames, F(optimize.problem.design.force.component)),
+      K("optimize.force_harmonic.bearing", T::kBool, "all blades (bearing force) or the key blade").Field(F(optimize.problem.design.force.bearing)),
       K("optimize.force_harmonic.max_ratio", T::kDouble, "harmonic at most this times the start's; 0 = no constraint")
-          .Units("-").Min(Incl(0)).Max(Incl(100)).Field(F(optimize.force_max_ratio)),
+          .Units("-").Min(Incl(0)).Max(Incl(100)).Field(F(optimize.problem.force_max_ratio)),
       K("optimize.frequencies.enabled", T::kBool, "frequency windows between excitation orders for the tracked wet modes")
-          .Field(F(optimize.frequencies)),
+          .Field(F(optimize.problem.frequencies)),
       K("optimize.frequencies.modes", T::kDoubleList, "tracked wet modes (1-based numbers at the start; followed by MAC)")
-          .Units("-").Min(Incl(1)).Max(Incl(50)).Field(F(optimize.modes)),
+          .Units("-").Min(Incl(1)).Max(Incl(50)).Field(F(optimize.problem.windows.tracked_modes)),
       K("optimize.frequencies.margin", T::kDouble, "separation |f - f_e| / f_e kept from every excitation")
-          .Units("-").Min(Incl(0)).Max(Excl(0.5)).Field(F(optimize.margin)),
+          .Units("-").Min(Incl(0)).Max(Excl(0.5)).Field(F(optimize.problem.windows.margin)),
       K("optimize.frequencies.shaft_orders", T::kDoubleList, "shaft orders k (k n: what one blade sees in the wake)")
-          .Units("-").Min(Incl(1)).Max(Incl(200)).Field(F(optimize.shaft_orders)),
+          .Units("-").Min(Incl(1)).Max(Incl(200)).Field(F(optimize.problem.windows.shaft_orders)),
       K("optimize.frequencies.blade_orders", T::kDoubleList, "blade-rate orders k (k Z n: bearing forces, hull pressure)")
-          .Units("-").Min(Incl(1)).Max(Incl(50)).Field(F(optimize.blade_orders)),
+          .Units("-").Min(Incl(1)).Max(Incl(50)).Field(F(optimize.problem.windows.blade_orders)),
       K("optimize.frequencies.rpm_min", T::kDouble, "lowest shaft speed of the operating range; 0 = flow.rpm")
-          .Units("rev/min").Min(Incl(0)).Max(Incl(kMaxRpm)).Field(F(optimize.rpm_min)),
+          .Units("rev/min").Min(Incl(0)).Max(Incl(kMaxRpm)).Field(F(optimize.problem.windows.rpm_min)),
       K("optimize.frequencies.rpm_max", T::kDouble, "highest shaft speed of the operating range; 0 = flow.rpm")
-          .Units("rev/min").Min(Incl(0)).Max(Incl(kMaxRpm)).Field(F(optimize.rpm_max)),
+          .Units("rev/min").Min(Incl(0)).Max(Incl(kMaxRpm)).Field(F(optimize.problem.windows.rpm_max)),
       K("optimize.variables", T::kVariableList,
         "design variables: {name, quantity: " + JoinedNames<BladeQuantity>("|") + "|youngs_modulus, index (station, -1 = all),"
         " mode: " + JoinedNames<BladeVariable::Mode>("|") + " (offset growing from 0 at the root to x at the tip), lower, upper}; bounds: an offset"

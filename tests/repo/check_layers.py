@@ -8,9 +8,10 @@ Checks, over every tracked .cpp/.hpp outside tests/:
   2. solver/bem and solver/fem do not include each other; they meet only in solver/coupling;
   3. optimizer/ includes nothing from solver/bem or solver/fem directly (it reaches the solvers
      through solver/coupling/propeller_evaluation.hpp);
-  4. studies/config includes no solver and no optimizer header but the solvers' option headers
-     (solver/*/*_options.hpp: structs with in-class defaults, no code), and an option header
-     includes no solver header but other option headers, so the configuration links no solver;
+  4. studies/config includes no solver and no optimizer header but their option headers
+     (solver/*/*_options.hpp, optimizer/*/*_options.hpp: structs with in-class defaults, no code),
+     and an option header includes no solver or optimizer header but other option headers, so the
+     configuration links no solver;
   5. the BEM's internal shaft speed kSolverRps is named only inside solver/bem;
   6. no source file is longer than 600 lines.
 Prints every violation with file:line and exits 1 when there is one.
@@ -75,7 +76,8 @@ def check(root):
             if not m:
                 continue
             target = os.path.dirname(m.group(1))
-            if rel.startswith("solver") and rel.endswith("_options.hpp") and target.startswith("solver") \
+            if rel.startswith(("solver", "optimizer")) and rel.endswith("_options.hpp") \
+                    and target.startswith(("solver", "optimizer")) \
                     and not m.group(1).endswith("_options.hpp"):
                 problems.append(f"{rel}:{number}: includes {m.group(1)} (an option header includes option headers only)")
             if not target or target == folder or layer(target) is None:
@@ -88,7 +90,7 @@ def check(root):
                 problems.append(f"{where} (the optimiser reaches the solvers through solver/coupling)")
             if {folder, target} == {"solver/bem", "solver/fem"}:
                 problems.append(f"{where} (BEM and FEM meet only in solver/coupling)")
-            option_header = target.startswith("solver") and m.group(1).endswith("_options.hpp")
+            option_header = target.startswith(("solver", "optimizer")) and m.group(1).endswith("_options.hpp")
             if folder == "studies/config" and target.startswith(("solver", "optimizer")) and not option_header:
                 problems.append(f"{where} (the configuration links no solver)")
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "studies/config/load.hpp"
+#include "studies/config/schema.hpp"
 #include "studies_test_util.hpp"
 #include "tests/support/test_util.hpp"
 
@@ -61,21 +62,21 @@ TEST(OptimizeConfig, TheShippedStudyLoadsWithItsValues) {
   EXPECT_EQ(c.analysis, "optimize");
   EXPECT_EQ(o.driver, "nlopt:LD_SLSQP");
   EXPECT_EQ(o.compare_driver, "ipopt");
-  EXPECT_EQ(o.objective, "mass");
-  EXPECT_EQ(o.max_evaluations, 40);
-  EXPECT_EQ(o.kt_mode, "band");
-  EXPECT_DOUBLE_EQ(o.kt_tolerance, 0.01);
-  EXPECT_DOUBLE_EQ(o.ks_max_ratio, 1.05);
-  EXPECT_TRUE(o.frequencies);
-  EXPECT_EQ(o.modes, (std::vector<int>{1, 2, 3}));
-  EXPECT_DOUBLE_EQ(o.margin, 0.10);
-  EXPECT_EQ(o.shaft_orders, (std::vector<int>{1, 2}));
-  EXPECT_EQ(o.blade_orders, (std::vector<int>{1, 2, 3, 4}));
-  EXPECT_DOUBLE_EQ(o.rpm_min, 1030);
-  EXPECT_DOUBLE_EQ(o.rpm_max, 1070);
-  EXPECT_DOUBLE_EQ(o.ks_rho, 50.0);
-  EXPECT_EQ(o.gradient_scheme, "central");
-  EXPECT_DOUBLE_EQ(o.gradient_step, 1e-3);
+  EXPECT_EQ(o.problem.objective, DesignFunctional::kMass);
+  EXPECT_EQ(o.driver_options.max_evaluations, 40);
+  EXPECT_EQ(o.problem.kt.mode, ThrustConstraint::Mode::kBand);
+  EXPECT_DOUBLE_EQ(o.problem.kt.tolerance, 0.01);
+  EXPECT_DOUBLE_EQ(o.problem.ks_max_ratio, 1.05);
+  EXPECT_TRUE(o.problem.frequencies);
+  EXPECT_EQ(o.problem.windows.tracked_modes, (std::vector<int>{1, 2, 3}));
+  EXPECT_DOUBLE_EQ(o.problem.windows.margin, 0.10);
+  EXPECT_EQ(o.problem.windows.shaft_orders, (std::vector<int>{1, 2}));
+  EXPECT_EQ(o.problem.windows.blade_orders, (std::vector<int>{1, 2, 3, 4}));
+  EXPECT_DOUBLE_EQ(o.problem.windows.rpm_min, 1030);
+  EXPECT_DOUBLE_EQ(o.problem.windows.rpm_max, 1070);
+  EXPECT_DOUBLE_EQ(o.problem.design.ks_rho, 50.0);
+  EXPECT_TRUE(o.problem.gradient.central);
+  EXPECT_DOUBLE_EQ(o.problem.gradient.step, 1e-3);
   ASSERT_EQ(o.variables.size(), 3u);
   EXPECT_EQ(o.variables[0].name, "thickness");
   EXPECT_EQ(o.variables[0].index, -1);  // default: all stations
@@ -104,38 +105,21 @@ TEST(OptimizeConfig, ModeDefaultsAndTheLinearMode) {
   EXPECT_EQ(c.optimize.variables[4].quantity, "youngs_modulus");
 }
 
-void ExpectSameOptimize(const OptimizeConfig& a, const OptimizeConfig& b) {
-  EXPECT_EQ(a.driver, b.driver);
-  EXPECT_EQ(a.compare_driver, b.compare_driver);
-  EXPECT_EQ(a.objective, b.objective);
-  EXPECT_EQ(a.stress, b.stress);
-  EXPECT_EQ(a.ks_rho, b.ks_rho);
-  EXPECT_EQ(a.max_evaluations, b.max_evaluations);
-  EXPECT_EQ(a.ftol_rel, b.ftol_rel);
-  EXPECT_EQ(a.xtol_rel, b.xtol_rel);
-  EXPECT_EQ(a.constraint_tolerance, b.constraint_tolerance);
-  EXPECT_EQ(a.ipopt_tol, b.ipopt_tol);
-  EXPECT_EQ(a.gradient_scheme, b.gradient_scheme);
-  EXPECT_EQ(a.gradient_step, b.gradient_step);
-  EXPECT_EQ(a.analytic_frequencies, b.analytic_frequencies);
-  EXPECT_EQ(a.threads, b.threads);
-  EXPECT_EQ(a.kt_mode, b.kt_mode);
-  EXPECT_EQ(a.kt_tolerance, b.kt_tolerance);
-  EXPECT_EQ(a.kt_target, b.kt_target);
-  EXPECT_EQ(a.ks_max_ratio, b.ks_max_ratio);
-  EXPECT_EQ(a.mass_max_ratio, b.mass_max_ratio);
-  EXPECT_EQ(a.force_enabled, b.force_enabled);
-  EXPECT_EQ(a.force_order, b.force_order);
-  EXPECT_EQ(a.force_component, b.force_component);
-  EXPECT_EQ(a.force_bearing, b.force_bearing);
-  EXPECT_EQ(a.force_max_ratio, b.force_max_ratio);
-  EXPECT_EQ(a.frequencies, b.frequencies);
-  EXPECT_EQ(a.modes, b.modes);
-  EXPECT_EQ(a.margin, b.margin);
-  EXPECT_EQ(a.shaft_orders, b.shaft_orders);
-  EXPECT_EQ(a.blade_orders, b.blade_orders);
-  EXPECT_EQ(a.rpm_min, b.rpm_min);
-  EXPECT_EQ(a.rpm_max, b.rpm_max);
+/// Every optimize.* key tied to a field has the same value in both (the schema's accessors, so a new
+/// key is compared without a new line here), and so have the design variables.
+void ExpectSameOptimize(const RunConfig& ca, const RunConfig& cb) {
+  int compared = 0;
+  for (const KeySpec& k : Schema()) {
+    if (!k.value || k.path.rfind("optimize.", 0) != 0) continue;
+    YAML::Emitter ea, eb;
+    ea << k.value(ca);
+    eb << k.value(cb);
+    EXPECT_EQ(std::string(ea.c_str()), std::string(eb.c_str())) << k.path;
+    ++compared;
+  }
+  EXPECT_GE(compared, 30);  // driver, compare_driver and the 29 of the problem and the driver options
+  const OptimizeConfig& a = ca.optimize;
+  const OptimizeConfig& b = cb.optimize;
   ASSERT_EQ(a.variables.size(), b.variables.size());
   for (std::size_t i = 0; i < a.variables.size(); ++i) {
     EXPECT_EQ(a.variables[i].name, b.variables[i].name) << i;
@@ -162,10 +146,10 @@ TEST(OptimizeConfig, TheResolvedYamlLoadsToTheSameOptimizeSettings) {
   const RunConfig a = LoadRunConfigFromString(text, kSource);
   const std::string resolved = ResolvedYaml(a);
   const RunConfig b = LoadRunConfigFromString(resolved, "again.yaml");
-  ExpectSameOptimize(a.optimize, b.optimize);
+  ExpectSameOptimize(a, b);
   EXPECT_EQ(b.optimize.variables.size(), 5u);
   EXPECT_EQ(b.optimize.variables[4].lower, 0.3333333333333333);
-  EXPECT_EQ(b.optimize.stress, "max_principal");
+  EXPECT_EQ(b.optimize.problem.design.stress, StressMeasure::kMaxPrincipal);
   EXPECT_EQ(b.analysis, "optimize");
   EXPECT_EQ(b.flow.rpm, a.flow.rpm);
   const std::string twice = ResolvedYaml(b);
