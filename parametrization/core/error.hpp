@@ -3,8 +3,11 @@
 /// refusal of a non-finite value (NonFiniteOutput, an hf::Error).
 ///
 /// - hf::Error: a broken precondition or internal inconsistency (HF_VERIFY, always on).
-/// - hf::InputError: bad user input, carrying the key path of the offending input (for example
-///   "geometry.distributions.r_over_R[3]") so that the YAML loader can add file:line:column.
+/// - hf::InputError: bad user input, carrying the path of the offending field relative to the object
+///   that was validated (for example "chordwise_panels" from MeshOptions::Validate, "chord[3]" from
+///   PropellerParams::Validate, "elements[12]" from the FE assembler). The layers below studies/
+///   never name a case-file key; studies/ puts the section back (InputError::Within, and the
+///   tables of studies/config/case_keys.hpp) so that the loader can add file:line:column.
 /// Numerical outcomes (no convergence, not positive definite) are *not* exceptions: they come back
 /// as an hf::Status with a message (status.hpp).
 #pragma once
@@ -40,12 +43,23 @@ class NonFiniteOutput : public Error {
   std::string file_, field_, where_;
 };
 
-/// Invalid input. key() is the dotted key path of the offending input ("" when unknown).
+/// Invalid input. key() is the dotted path of the offending field relative to the object that
+/// was validated ("" when unknown), e.g. "wake.revolutions", "chord[5]", "variables[0].lower".
 class InputError : public std::runtime_error {
  public:
   InputError(std::string key, const std::string& message)
       : std::runtime_error(message), key_(std::move(key)) {}
   const std::string& key() const { return key_; }
+
+  /// The same error seen from the object that holds the validated one under `section`: the key
+  /// becomes section + "." + key (section + key when the key starts with '[', section when the key
+  /// is empty); the message is kept. Within("wake") of "revolutions" is "wake.revolutions",
+  /// Within("variables") of "[2].lower" is "variables[2].lower".
+  InputError Within(const std::string& section) const {
+    if (section.empty()) return *this;
+    if (key_.empty()) return InputError(section, what());
+    return InputError(key_.front() == '[' ? section + key_ : section + "." + key_, what());
+  }
 
  private:
   std::string key_;
