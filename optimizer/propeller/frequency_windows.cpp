@@ -18,17 +18,20 @@ std::vector<int> FrequencyWindowSetup::Orders() const {
 }
 
 void FrequencyWindowSetup::Validate() const {
-  const std::string key = "optimize.frequencies.";
-  HF_INPUT_CHECK(!shaft_orders.empty() || !blade_orders.empty(), key + "shaft_orders",
+  HF_INPUT_CHECK(!shaft_orders.empty() || !blade_orders.empty(), "shaft_orders",
                  "give at least one excitation order (shaft_orders or blade_orders)");
-  for (int k : shaft_orders) HF_INPUT_CHECK(k >= 1 && k <= 200, key + "shaft_orders", "order " << k << " is outside [1, 200]");
-  for (int k : blade_orders) HF_INPUT_CHECK(k >= 1 && k <= 50, key + "blade_orders", "order " << k << " is outside [1, 50]");
-  HF_INPUT_CHECK(margin >= 0 && margin < 0.5, key + "margin", "margin " << margin << " is outside [0, 0.5)");
-  HF_INPUT_CHECK(rpm_min > 0 && rpm_min <= rpm && rpm <= rpm_max, key + "rpm_range",
+  for (int k : shaft_orders) HF_INPUT_CHECK(k >= 1 && k <= 200, "shaft_orders", "order " << k << " is outside [1, 200]");
+  for (int k : blade_orders) HF_INPUT_CHECK(k >= 1 && k <= 50, "blade_orders", "order " << k << " is outside [1, 50]");
+  HF_INPUT_CHECK(margin >= 0 && margin < 0.5, "margin", "margin " << margin << " is outside [0, 0.5)");
+  // One message for both ends of the range, keyed by the end that is wrong.
+  HF_INPUT_CHECK(rpm_min > 0 && rpm_min <= rpm, "rpm_min",
                  "the rpm range [" << rpm_min << ", " << rpm_max << "] must contain the design rpm " << rpm
                                    << " and be positive");
-  HF_INPUT_CHECK(!tracked_modes.empty(), key + "modes", "track at least one mode");
-  for (int m : tracked_modes) HF_INPUT_CHECK(m >= 1 && m <= 50, key + "modes", "mode number " << m << " is outside [1, 50]");
+  HF_INPUT_CHECK(rpm <= rpm_max, "rpm_max",
+                 "the rpm range [" << rpm_min << ", " << rpm_max << "] must contain the design rpm " << rpm
+                                   << " and be positive");
+  HF_INPUT_CHECK(!tracked_modes.empty(), "tracked_modes", "track at least one mode");
+  for (int m : tracked_modes) HF_INPUT_CHECK(m >= 1 && m <= 50, "tracked_modes", "mode number " << m << " is outside [1, 50]");
 }
 
 std::vector<FrequencyWindow> ChooseWindows(const FrequencyWindowSetup& s, const Eigen::VectorXd& f) {
@@ -37,7 +40,7 @@ std::vector<FrequencyWindow> ChooseWindows(const FrequencyWindowSetup& s, const 
   const double n = s.rpm / 60.0, n_min = s.rpm_min / 60.0, n_max = s.rpm_max / 60.0;
   std::vector<FrequencyWindow> out;
   for (int mode : s.tracked_modes) {
-    HF_INPUT_CHECK(mode <= f.size(), "optimize.frequencies.modes",
+    HF_INPUT_CHECK(mode <= f.size(), "tracked_modes",
                    "mode " << mode << " is tracked but only " << f.size() << " modes are computed");
     FrequencyWindow w;
     w.mode = mode;
@@ -49,7 +52,7 @@ std::vector<FrequencyWindow> ChooseWindows(const FrequencyWindowSetup& s, const 
     if (w.order_below) w.lower_hz = (1 + s.margin) * w.order_below * n_max;
     if (w.order_above) w.upper_hz = (1 - s.margin) * w.order_above * n_min;
     if (w.order_below && w.order_above && w.lower_hz >= w.upper_hz) {
-      throw InputError("optimize.frequencies.margin",
+      throw InputError("margin",
                        "mode " + std::to_string(mode) + " (" + std::to_string(w.start_hz) + " Hz at the start) lies between orders " +
                            std::to_string(w.order_below) + " and " + std::to_string(w.order_above) +
                            " whose margin bands overlap over the rpm range: no window exists (lower the margin, drop an"

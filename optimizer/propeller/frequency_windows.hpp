@@ -35,7 +35,8 @@ struct FrequencyWindowSetup {
   std::vector<int> tracked_modes = {1};          ///< 1-based mode numbers at the start
   /// Sorted unique excitation orders e (multiples of n).
   std::vector<int> Orders() const;
-  /// Throws hf::InputError (key "optimize.frequencies.*") for bad values.
+  /// Throws hf::InputError for bad values, keyed by the field ("shaft_orders", "blade_orders",
+  /// "margin", "rpm_min", "rpm_max", "tracked_modes").
   void Validate() const;
 };
 
@@ -49,7 +50,8 @@ struct FrequencyWindow {
 };
 
 /// Windows for the tracked modes of the start (frequencies_hz of the start, ascending). Throws
-/// hf::InputError naming the mode and both orders when their margin bands overlap (no window).
+/// hf::InputError naming the mode and both orders when their margin bands overlap (no window, key
+/// "margin"), or a tracked mode beyond the computed ones (key "tracked_modes").
 std::vector<FrequencyWindow> ChooseWindows(const FrequencyWindowSetup& s, const Eigen::VectorXd& frequencies_hz);
 
 /// Worst separation of one mode from the excitations over the rpm range: min over orders e and

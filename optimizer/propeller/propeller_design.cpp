@@ -39,7 +39,7 @@ double KsAggregate(const std::vector<double>& stress, double reference, double r
 void PropellerDesignSetup::Validate() const {
   for (std::size_t i = 0; i < variables.size(); ++i) {
     const PropellerVariable& v = variables[i];
-    const std::string key = "optimize.variables[" + std::to_string(i) + "]";
+    const std::string key = "variables[" + std::to_string(i) + "]";
     HF_INPUT_CHECK(!v.name.empty(), key + ".name", "design variable " << i << " has no name");
     for (std::size_t j = 0; j < i; ++j)
       HF_INPUT_CHECK(variables[j].name != v.name, key + ".name", "design variable name '" << v.name << "' is used twice");
@@ -54,10 +54,10 @@ void PropellerDesignSetup::Validate() const {
       CheckBladeVariable(b, baseline, key);
     }
   }
-  HF_INPUT_CHECK(rpm > 0 && std::isfinite(rpm), "flow.rpm", "an optimisation needs a shaft speed flow.rpm > 0");
-  HF_INPUT_CHECK(modes >= 1, "optimize.frequencies.modes", "at least one mode");
-  HF_INPUT_CHECK(ks_rho > 0, "optimize.ks_rho", "the KS parameter must be positive");
-  HF_INPUT_CHECK(stress_reference > 0, "optimize.stress_reference", "the stress reference must be positive");
+  HF_INPUT_CHECK(rpm > 0 && std::isfinite(rpm), "rpm", "an optimisation needs a shaft speed rpm > 0");
+  HF_INPUT_CHECK(modes >= 1, "modes", "at least one mode");
+  HF_INPUT_CHECK(ks_rho > 0, "ks_rho", "the KS parameter must be positive");
+  HF_INPUT_CHECK(stress_reference > 0, "stress_reference", "the stress reference must be positive");
 }
 
 PropellerVariable BladeDesignVariable(std::string name, BladeQuantity quantity, int index, BladeVariable::Mode mode,
@@ -150,7 +150,7 @@ DesignPoint EvaluateDesign(const PropellerDesignSetup& setup, const Eigen::Vecto
   o.modal.tolerance = 1e-12;
   o.shapes = request.shapes;
   if (setup.force.enabled) {
-    if (!setup.force.wake) return fail(StatusCode::kInvalidInput, "the force-harmonic functional needs a wake (flow.wake_file)");
+    if (!setup.force.wake) return fail(StatusCode::kInvalidInput, "the force-harmonic functional needs a wake field (force.wake)");
     o.unsteady = setup.force.unsteady;
     o.unsteady.bem = o.bem;
     o.wake = setup.force.wake.get();

@@ -84,7 +84,8 @@ struct PropellerDesignSetup {
   double ks_rho = 50.0;         ///< KS aggregation parameter
   double stress_reference = 1e6;  ///< sigma_ref [Pa] of g = sigma / sigma_ref
   ForceHarmonicSetup force;
-  /// Throws hf::InputError (key "optimize.variables[i]...") for an invalid variable.
+  /// Throws hf::InputError for an invalid variable (key "variables[i].name", ".lower" or ".index")
+  /// or value (key "rpm", "modes", "ks_rho" or "stress_reference").
   void Validate() const;
 };
 

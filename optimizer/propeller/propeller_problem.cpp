@@ -59,19 +59,27 @@ std::string ToString(DesignFunctional f) {
 }
 
 PropellerProblem::PropellerProblem(PropellerProblemSetup setup) : setup_(std::move(setup)) {
-  setup_.design.Validate();
-  HF_INPUT_CHECK(!setup_.design.variables.empty(), "optimize.variables", "an optimisation needs at least one design variable");
-  HF_INPUT_CHECK(setup_.constraint_guard >= 0 && setup_.constraint_guard < 0.1, "optimize.constraint_tolerance",
+  try {
+    setup_.design.Validate();
+  } catch (const InputError& e) {
+    throw e.Within("design");
+  }
+  HF_INPUT_CHECK(!setup_.design.variables.empty(), "design.variables", "an optimisation needs at least one design variable");
+  HF_INPUT_CHECK(setup_.constraint_guard >= 0 && setup_.constraint_guard < 0.1, "constraint_guard",
                  "the constraint guard " << setup_.constraint_guard << " is outside [0, 0.1)");
-  HF_INPUT_CHECK(setup_.gradient.step > 0 && setup_.gradient.step <= 0.1, "optimize.gradient.step",
+  HF_INPUT_CHECK(setup_.gradient.step > 0 && setup_.gradient.step <= 0.1, "gradient.step",
                  "the finite-difference step " << setup_.gradient.step << " (fraction of the bound range) is outside (0, 0.1]");
   const bool needs_force = setup_.objective == DesignFunctional::kForceHarmonic || setup_.force_max_ratio > 0;
-  HF_INPUT_CHECK(!needs_force || setup_.design.force.enabled, "optimize.force_harmonic",
-                 "the force-harmonic functional needs optimize.force_harmonic and flow.wake_file");
+  HF_INPUT_CHECK(!needs_force || setup_.design.force.enabled, "design.force.enabled",
+                 "the force-harmonic functional needs the force harmonic (design.force) and a wake field");
   if (setup_.frequencies) {
     setup_.windows.rpm = setup_.design.rpm;
     setup_.windows.blades = setup_.design.baseline.blades;
-    setup_.windows.Validate();
+    try {
+      setup_.windows.Validate();
+    } catch (const InputError& e) {
+      throw e.Within("windows");
+    }
     int highest = 0;
     for (int m : setup_.windows.tracked_modes) highest = std::max(highest, m);
     setup_.design.modes = std::max(setup_.design.modes, highest + 2);
@@ -89,7 +97,7 @@ PropellerProblem::PropellerProblem(PropellerProblemSetup setup) : setup_(std::mo
   kt_target_ = setup_.kt.target > 0 ? setup_.kt.target : start_.kt;
   if (needs_force && !(force0_ > 0)) throw Error("the force harmonic of the start is zero: nothing to normalise by");
   f0_ = Functional(start_, setup_.objective);
-  HF_INPUT_CHECK(f0_ > 0, "optimize.objective", "the objective is zero at the start: nothing to normalise by");
+  HF_INPUT_CHECK(f0_ > 0, "objective", "the objective is zero at the start: nothing to normalise by");
 
   using TM = ThrustConstraint::Mode;
   if (setup_.kt.mode == TM::kBand) ineq_names_.insert(ineq_names_.end(), {"kt_upper", "kt_lower"});
@@ -99,7 +107,11 @@ PropellerProblem::PropellerProblem(PropellerProblemSetup setup) : setup_(std::mo
   if (setup_.mass_max_ratio > 0) ineq_names_.push_back("mass");
   if (setup_.force_max_ratio > 0) ineq_names_.push_back("force_harmonic");
   if (setup_.frequencies) {
-    windows_ = ChooseWindows(setup_.windows, start_.frequencies_hz);
+    try {
+      windows_ = ChooseWindows(setup_.windows, start_.frequencies_hz);
+    } catch (const InputError& e) {
+      throw e.Within("windows");
+    }
     reference_.resize(start_.modes.rows(), static_cast<Eigen::Index>(windows_.size()));
     for (std::size_t i = 0; i < windows_.size(); ++i) {
       reference_.col(i) = start_.modes.col(windows_[i].mode - 1);

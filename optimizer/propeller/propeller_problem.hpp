@@ -90,8 +90,10 @@ struct PropellerEvaluationRecord {
 class PropellerProblem final : public Problem {
  public:
   /// Evaluates the start (x = initial values), records F0, sigma_ref, the reference mode shapes and
-  /// the frequency windows. Throws hf::InputError for a bad setup (naming the key), or hf::Error
-  /// with the status message when the start itself cannot be evaluated.
+  /// the frequency windows. Throws hf::InputError for a bad setup, keyed by the field of the
+  /// PropellerProblemSetup ("gradient.step", "constraint_guard", "design.variables[0].lower",
+  /// "design.rpm", "windows.margin", ...), or hf::Error with the status message when the start
+  /// itself cannot be evaluated.
   explicit PropellerProblem(PropellerProblemSetup setup);
 
   std::vector<DesignVariable> Variables() const override;

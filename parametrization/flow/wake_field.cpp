@@ -20,28 +20,28 @@ WakeField WakeField::Uniform() {
 }
 
 WakeField WakeField::FromHarmonics(std::vector<double> r, std::array<std::vector<WakeHarmonics>, 3> h) {
-  if (r.empty()) throw InputError("wake.r_over_R", "at least one radius is needed");
+  if (r.empty()) throw InputError("r_over_R", "at least one radius is needed");
   for (std::size_t i = 0; i < r.size(); ++i) {
-    if (!std::isfinite(r[i])) throw InputError("wake.r_over_R", "radius " + std::to_string(i) + " is not finite");
+    if (!std::isfinite(r[i])) throw InputError("r_over_R", "radius " + std::to_string(i) + " is not finite");
     if (i > 0 && !(r[i] > r[i - 1]))
-      throw InputError("wake.r_over_R", "radii must increase strictly (station " + std::to_string(i) + ")");
+      throw InputError("r_over_R", "radii must increase strictly (station " + std::to_string(i) + ")");
   }
   WakeField w;
   for (int c = 0; c < 3; ++c) {
     if (h[c].size() != r.size())
-      throw InputError(std::string("wake.") + kComponent[c], "needs one set of harmonics per radius (" +
-                                                                  std::to_string(r.size()) + ")");
+      throw InputError(std::string(kComponent[c]), "needs one set of harmonics per radius (" +
+                                                      std::to_string(r.size()) + ")");
     for (std::size_t i = 0; i < r.size(); ++i) {
       auto& hk = h[c][i];
       if (hk.a.empty()) hk.a = {0.0};
       hk.b.resize(hk.a.size(), 0.0);
       if (hk.b.size() != hk.a.size())
-        throw InputError(std::string("wake.") + kComponent[c], "cosine and sine lists differ in length");
+        throw InputError(std::string(kComponent[c]), "cosine and sine lists differ in length");
       for (std::size_t k = 0; k < hk.a.size(); ++k)
         if (!std::isfinite(hk.a[k]) || !std::isfinite(hk.b[k])) {
           std::ostringstream os;
           os << "harmonic " << k << " at r/R = " << r[i] << " is not finite";
-          throw InputError(std::string("wake.") + kComponent[c], os.str());
+          throw InputError(std::string(kComponent[c]), os.str());
         }
       w.max_k_ = std::max(w.max_k_, static_cast<int>(hk.a.size()) - 1);
     }
@@ -71,30 +71,30 @@ void WakeField::BuildRadial() {
 }
 
 WakeField WakeField::FromGrid(std::vector<double> r, std::vector<double> angles, std::array<Eigen::MatrixXd, 3> v) {
-  if (angles.size() < 3) throw InputError("wake.angles", "at least 3 angles are needed (missing angles)");
+  if (angles.size() < 3) throw InputError("angles_deg", "at least 3 angles are needed (missing angles)");
   for (std::size_t j = 0; j < angles.size(); ++j)
-    if (!std::isfinite(angles[j])) throw InputError("wake.angles", "angle " + std::to_string(j) + " is not finite");
-  if (std::abs(angles.front()) > 1e-9) throw InputError("wake.angles", "the angles must start at 0 deg");
+    if (!std::isfinite(angles[j])) throw InputError("angles_deg", "angle " + std::to_string(j) + " is not finite");
+  if (std::abs(angles.front()) > 1e-9) throw InputError("angles_deg", "the angles must start at 0 deg");
   bool closed = std::abs(angles.back() - 360.0) < 1e-9;
   const int m = static_cast<int>(angles.size()) - (closed ? 1 : 0);
-  if (m < 3) throw InputError("wake.angles", "at least 3 distinct angles are needed (missing angles)");
+  if (m < 3) throw InputError("angles_deg", "at least 3 distinct angles are needed (missing angles)");
   const double step = 360.0 / m;
   for (int j = 0; j < m; ++j)
     if (std::abs(angles[j] - j * step) > 1e-6 * step) {
       std::ostringstream os;
       os << "angles must be equally spaced over the full circle (expected " << j * step << " deg at position " << j
          << ", found " << angles[j] << "): missing or uneven angles";
-      throw InputError("wake.angles", os.str());
+      throw InputError("angles_deg", os.str());
     }
   for (int c = 0; c < 3; ++c) {
     if (v[c].rows() != static_cast<Eigen::Index>(r.size()) || v[c].cols() != static_cast<Eigen::Index>(angles.size()))
-      throw InputError(std::string("wake.") + kComponent[c], "grid size differs from radii x angles");
+      throw InputError(std::string(kComponent[c]), "grid size differs from radii x angles");
     for (Eigen::Index i = 0; i < v[c].rows(); ++i)
       for (Eigen::Index j = 0; j < v[c].cols(); ++j)
         if (!std::isfinite(v[c](i, j))) {
           std::ostringstream os;
           os << "velocity at r/R = " << r[i] << ", angle " << angles[j] << " deg is not finite";
-          throw InputError(std::string("wake.") + kComponent[c], os.str());
+          throw InputError(std::string(kComponent[c]), os.str());
         }
     if (closed)
       for (Eigen::Index i = 0; i < v[c].rows(); ++i)
@@ -102,7 +102,7 @@ WakeField WakeField::FromGrid(std::vector<double> r, std::vector<double> angles,
           std::ostringstream os;
           os << "non-periodic: the value at 360 deg (" << v[c](i, m) << ") differs from the value at 0 deg ("
              << v[c](i, 0) << ") at r/R = " << r[i];
-          throw InputError(std::string("wake.") + kComponent[c], os.str());
+          throw InputError(std::string(kComponent[c]), os.str());
         }
   }
   // Trigonometric interpolation of the M samples (discrete Fourier transform).

@@ -42,13 +42,13 @@ class WakeField {
   /// Uniform axial inflow v_x = 1 (open water).
   static WakeField Uniform();
   /// Harmonic description. r_over_R strictly increasing (>= 1 station); components[c][i] for
-  /// c = 0 (v_x), 1 (v_t), 2 (v_r) at station i. \throws hf::InputError ("wake.<what>") on bad
-  /// sizes, non-increasing radii or non-finite coefficients.
+  /// c = 0 (v_x), 1 (v_t), 2 (v_r) at station i. \throws hf::InputError (key "r_over_R", or the
+  /// component "v_x", "v_t", "v_r") on bad sizes, non-increasing radii or non-finite coefficients.
   static WakeField FromHarmonics(std::vector<double> r_over_R, std::array<std::vector<WakeHarmonics>, 3> components);
   /// Sampled grid: angles_deg equally spaced in [0, 360) (a closing 360 equal to 0 is accepted and
   /// must repeat the values at 0, else "non-periodic"); values[c](i, j) at radius i, angle j.
   /// \throws hf::InputError naming the problem (missing or unequally spaced angles, non-periodic,
-  /// non-finite velocity, non-increasing radii).
+  /// non-finite velocity, non-increasing radii; key "angles_deg", "r_over_R" or the component).
   static WakeField FromGrid(std::vector<double> r_over_R, std::vector<double> angles_deg,
                             std::array<Eigen::MatrixXd, 3> values);
 

@@ -9,9 +9,6 @@
 namespace hf {
 
 namespace {
-const std::string kProp = "geometry.propeller.";
-const std::string kDist = "geometry.propeller.distributions.";
-const std::string kFoil = "geometry.foil.";
 
 std::string Station(std::size_t i, double r) {
   std::ostringstream os;
@@ -19,41 +16,46 @@ std::string Station(std::size_t i, double r) {
   return os.str();
 }
 
-void CheckAbscissae(const RadialDistribution& d, const std::string& name, double lo, double hi) {
+/// The stations of distribution `d` (the member `field` of PropellerParams, called `name` in the
+/// messages); errors name the field's abscissae, "<field>.abscissae[i]".
+void CheckAbscissae(const RadialDistribution& d, const std::string& field, const std::string& name, double lo,
+                    double hi) {
   const auto& s = d.abscissae();
-  HF_INPUT_CHECK(s.size() >= 2, kDist + "r_over_R",
+  const std::string key = field + ".abscissae";
+  HF_INPUT_CHECK(s.size() >= 2, key,
                  "needs at least 2 stations for " << name << ", got " << s.size());
   for (std::size_t i = 1; i < s.size(); ++i)
-    HF_INPUT_CHECK(s[i] > s[i - 1], kDist + "r_over_R[" + std::to_string(i) + "]",
+    HF_INPUT_CHECK(s[i] > s[i - 1], key + "[" + std::to_string(i) + "]",
                    "r/R must increase strictly: " << Station(i, s[i]) << " follows r/R = " << s[i - 1]);
-  HF_INPUT_CHECK(s.front() <= lo + 1e-9, kDist + "r_over_R[0]",
+  HF_INPUT_CHECK(s.front() <= lo + 1e-9, key + "[0]",
                  "the table starts at r/R = " << s.front() << " but the blade starts at the hub, r/R = "
                                               << lo << ": extend the table to the hub");
-  HF_INPUT_CHECK(s.back() >= hi - 1e-9, kDist + "r_over_R[" + std::to_string(s.size() - 1) + "]",
+  HF_INPUT_CHECK(s.back() >= hi - 1e-9, key + "[" + std::to_string(s.size() - 1) + "]",
                  "the table ends at r/R = " << s.back() << " but the blade extends to r/R = " << hi);
 }
 }  // namespace
 
 void PropellerParams::Validate() const {
-  HF_INPUT_CHECK(blades >= 1 && blades <= 12, kProp + "blades",
+  HF_INPUT_CHECK(blades >= 1 && blades <= 12, "blades",
                  "blades = " << blades << " is outside the allowed range [1, 12]");
-  HF_INPUT_CHECK(diameter > 0 && std::isfinite(diameter), kProp + "diameter",
+  HF_INPUT_CHECK(diameter > 0 && std::isfinite(diameter), "diameter",
                  "diameter = " << diameter << " m must be > 0");
-  HF_INPUT_CHECK(hub_ratio > 0 && hub_ratio < 0.6, kProp + "hub_ratio",
+  HF_INPUT_CHECK(hub_ratio > 0 && hub_ratio < 0.6, "hub_ratio",
                  "hub_ratio = " << hub_ratio << " is outside the allowed range (0, 0.6)");
-  HF_INPUT_CHECK(tip_cut > hub_ratio && tip_cut <= 1.0, kProp + "tip_cut",
+  HF_INPUT_CHECK(tip_cut > hub_ratio && tip_cut <= 1.0, "tip_cut",
                  "tip_cut = " << tip_cut << " is outside the allowed range (hub_ratio = " << hub_ratio
                               << ", 1]");
   struct Item {
     const RadialDistribution* d;
-    const char* key;
+    const char* field;  ///< the member (the error's key)
+    const char* name;   ///< the quantity's name in the messages
   };
-  const Item items[] = {{&chord, "chord_over_D"},    {&pitch, "pitch_over_D"},
-                        {&skew_deg, "skew_deg"},     {&rake, "rake_over_D"},
-                        {&camber, "camber_over_c"},  {&thickness, "thickness"}};
+  const Item items[] = {{&chord, "chord", "chord_over_D"},      {&pitch, "pitch", "pitch_over_D"},
+                        {&skew_deg, "skew_deg", "skew_deg"},    {&rake, "rake", "rake_over_D"},
+                        {&camber, "camber", "camber_over_c"},   {&thickness, "thickness", "thickness"}};
   for (const auto& it : items) {
-    HF_INPUT_CHECK(!it.d->values().empty(), kDist + it.key, "distribution " << it.key << " is empty");
-    CheckAbscissae(*it.d, it.key, hub_ratio, tip_cut);
+    HF_INPUT_CHECK(!it.d->values().empty(), it.field, "distribution " << it.name << " is empty");
+    CheckAbscissae(*it.d, it.field, it.name, hub_ratio, tip_cut);
   }
   // Station values (tables): chord > 0 and 0 < t0 < chord inside the blade (r/R < 1), P/D > 0.
   const bool table = chord.kind() != DistributionKind::kBSpline;
@@ -63,19 +65,19 @@ void PropellerParams::Validate() const {
       if (s[i] < hub_ratio - 1e-9 || s[i] > tip_cut + 1e-9) continue;
       const std::string idx = "[" + std::to_string(i) + "]";
       const double c = chord.values()[i];
-      HF_INPUT_CHECK(c > 0, kDist + "chord_over_D" + idx,
+      HF_INPUT_CHECK(c > 0, "chord" + idx,
                      "chord c/D = " << c << " at " << Station(i, s[i]) << " must be > 0 inside the blade"
                                     << (s[i] >= tip_cut - 1e-12 ? "; the tip chord is zero: cut the blade "
                                                                   "below the tip with tip_cut < 1 (e.g. 0.995)"
                                                                 : ""));
       if (thickness.abscissae() == s && pitch.abscissae() == s) {
         const double t = thickness.values()[i], pd = pitch.values()[i];
-        HF_INPUT_CHECK(pd > 0, kDist + "pitch_over_D" + idx,
+        HF_INPUT_CHECK(pd > 0, "pitch" + idx,
                        "pitch P/D = " << pd << " at " << Station(i, s[i]) << " must be > 0");
-        HF_INPUT_CHECK(t > 0, kDist + "thickness" + idx,
+        HF_INPUT_CHECK(t > 0, "thickness" + idx,
                        "thickness t0 = " << t << " at " << Station(i, s[i]) << " must be > 0");
         const double t_over_c = thickness_over_diameter ? t / c : t;
-        HF_INPUT_CHECK(t_over_c < 1.0, kDist + "thickness" + idx,
+        HF_INPUT_CHECK(t_over_c < 1.0, "thickness" + idx,
                        "t0 >= chord at " << Station(i, s[i]) << ": t0/c = " << t_over_c << " must be < 1");
       }
     }
@@ -87,37 +89,37 @@ void PropellerParams::Validate() const {
     const double c = chord(r), t = thickness(r), p = pitch(r), f = camber(r);
     std::ostringstream at;
     at << "at r/R = " << r;
-    HF_INPUT_CHECK(c > 0, kDist + "chord_over_D",
+    HF_INPUT_CHECK(c > 0, "chord",
                    "interpolated chord c/D = " << c << " " << at.str() << " must be > 0 inside the blade");
-    HF_INPUT_CHECK(p > 0, kDist + "pitch_over_D", "pitch P/D = " << p << " " << at.str() << " must be > 0");
-    HF_INPUT_CHECK(t > 0, kDist + "thickness", "thickness t0 = " << t << " " << at.str() << " must be > 0");
+    HF_INPUT_CHECK(p > 0, "pitch", "pitch P/D = " << p << " " << at.str() << " must be > 0");
+    HF_INPUT_CHECK(t > 0, "thickness", "thickness t0 = " << t << " " << at.str() << " must be > 0");
     const double t_over_c = thickness_over_diameter ? t / c : t;
-    HF_INPUT_CHECK(t_over_c < 1.0, kDist + "thickness",
+    HF_INPUT_CHECK(t_over_c < 1.0, "thickness",
                    "t0 >= chord " << at.str() << ": t0/c = " << t_over_c << " must be < 1");
-    HF_INPUT_CHECK(std::abs(f) < 0.25, kDist + "camber_over_c",
+    HF_INPUT_CHECK(std::abs(f) < 0.25, "camber",
                    "camber f0/c = " << f << " " << at.str() << " is outside (-0.25, 0.25)");
-    HF_INPUT_CHECK(std::abs(skew_deg(r)) < 90.0, kDist + "skew_deg",
+    HF_INPUT_CHECK(std::abs(skew_deg(r)) < 90.0, "skew_deg",
                    "skew = " << skew_deg(r) << " deg " << at.str() << " is outside (-90, 90)");
   }
 }
 
 void FoilParams::Validate() const {
-  HF_INPUT_CHECK(span > 0, kFoil + "span", "span = " << span << " m must be > 0");
-  HF_INPUT_CHECK(chord > 0, kFoil + "chord", "chord = " << chord << " m must be > 0");
-  HF_INPUT_CHECK(tip_cut > 0 && tip_cut <= 1, kFoil + "tip_cut",
+  HF_INPUT_CHECK(span > 0, "span", "span = " << span << " m must be > 0");
+  HF_INPUT_CHECK(chord > 0, "chord", "chord = " << chord << " m must be > 0");
+  HF_INPUT_CHECK(tip_cut > 0 && tip_cut <= 1, "tip_cut",
                  "tip_cut = " << tip_cut << " is outside the allowed range (0, 1]");
-  HF_INPUT_CHECK(planform != Planform::kElliptic || tip_cut < 1, kFoil + "tip_cut",
+  HF_INPUT_CHECK(planform != Planform::kElliptic || tip_cut < 1, "tip_cut",
                  "an elliptic planform has zero tip chord: tip_cut must be < 1 (e.g. 0.99)");
-  HF_INPUT_CHECK(thickness >= 0, kFoil + "thickness", "thickness = " << thickness << " m must be >= 0");
+  HF_INPUT_CHECK(thickness >= 0, "thickness", "thickness = " << thickness << " m must be >= 0");
   const double t0c = thickness > 0 ? thickness / chord : thickness_over_chord;
   // Lower limit 1e-4: a thinner section gives solid elements of aspect ratio > 1e4 whose
   // Jacobians (and volumes) are round-off; the thinnest plates of interest are ~1e-3.
   HF_INPUT_CHECK(t0c >= 1e-4 && t0c < 1,
-                 thickness > 0 ? kFoil + "thickness" : kFoil + "thickness_over_chord",
+                 thickness > 0 ? "thickness" : "thickness_over_chord",
                  "t0/c = " << t0c << " must lie in [1e-4, 1) (t0 >= chord, or thinner than 1e-4 c)");
-  HF_INPUT_CHECK(std::abs(camber_over_chord) < 0.25, kFoil + "camber_over_chord",
+  HF_INPUT_CHECK(std::abs(camber_over_chord) < 0.25, "camber_over_chord",
                  "camber_over_chord = " << camber_over_chord << " is outside (-0.25, 0.25)");
-  HF_INPUT_CHECK(std::abs(twist_deg) <= 90, kFoil + "twist_deg",
+  HF_INPUT_CHECK(std::abs(twist_deg) <= 90, "twist_deg",
                  "twist_deg = " << twist_deg << " is outside [-90, 90]");
 }
 

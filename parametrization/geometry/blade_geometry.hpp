@@ -50,7 +50,9 @@ struct PropellerParams {
   std::string name = "propeller";
 
   double radius() const { return 0.5 * diameter; }
-  /// Checks every consistency rule; throws hf::InputError naming the quantity and station.
+  /// Checks every consistency rule; throws hf::InputError naming the quantity and station. Its
+  /// key is the member: "blades", "tip_cut", "chord[5]" (a station), "thickness" (between
+  /// stations), "pitch.abscissae[3]" (the stations of a distribution).
   void Validate() const;
 };
 
@@ -67,6 +69,7 @@ struct FoilParams {
   double twist_deg = 0.0;         ///< linear pre-twist at the tip [deg]
   SectionShape section{ThicknessForm::kElliptic, MeanlineForm::kNone, true};
   std::string name = "foil";
+  /// Throws hf::InputError whose key is the member ("span", "tip_cut", "thickness_over_chord", ...).
   void Validate() const;
 };
 

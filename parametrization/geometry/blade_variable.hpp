@@ -15,7 +15,7 @@
 namespace hf {
 
 enum class BladeQuantity { kChord, kPitch, kSkew, kRake, kCamber, kThickness };
-/// The names of the blade quantities in a case file (optimize.variables[i].quantity; enum_table.hpp).
+/// The names of the blade quantities (BladeVariable::quantity, as a case file spells them; enum_table.hpp).
 inline constexpr std::array<EnumName<BladeQuantity>, 6> kBladeQuantityNames = {{
     {BladeQuantity::kChord, "chord"},
     {BladeQuantity::kPitch, "pitch"},
@@ -39,7 +39,7 @@ struct BladeVariable {
   double initial() const { return mode == Mode::kScale ? 1.0 : 0.0; }
 };
 
-/// The names of the modes in a case file (optimize.variables[i].mode; enum_table.hpp).
+/// The names of the modes (BladeVariable::mode, as a case file spells them; enum_table.hpp).
 inline constexpr std::array<EnumName<BladeVariable::Mode>, 3> kBladeVariableModeNames = {{
     {BladeVariable::Mode::kOffset, "offset"},
     {BladeVariable::Mode::kScale, "scale"},

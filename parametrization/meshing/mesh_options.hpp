@@ -76,7 +76,8 @@ struct MeshOptions {
   HubOptions hub;
   FeElement fe_element = FeElement::kHex20R;
   int fe_layers = 1;               ///< elements through the thickness, [1, 8]
-  /// Throws hf::InputError (key "mesh.<field>") on a bad value.
+  /// Throws hf::InputError naming the field (e.g. "chordwise_panels", "fe_layers", "wake.revolutions",
+  /// "hub.nose_over_D", "wake.table_r_over_R[2]") on a bad value.
   void Validate() const;
 };
 

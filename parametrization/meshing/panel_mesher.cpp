@@ -118,9 +118,9 @@ PanelMesh BuildPanelMesh(const BladeSurface& surface, const MeshOptions& o) {
   o.Validate();
   const int n = o.chordwise_panels / 2, mr = o.spanwise_panels, z = surface.blades();
   const bool le = surface.closed_leading_edge(), te = surface.closed_trailing_edge();
-  HF_INPUT_CHECK(!o.hub.enabled || surface.is_propeller(), "mesh.hub.enabled",
+  HF_INPUT_CHECK(!o.hub.enabled || surface.is_propeller(), "hub.enabled",
                  "a hub is only meshed for propellers");
-  HF_INPUT_CHECK(!o.hub.enabled || (le && te), "mesh.hub.enabled",
+  HF_INPUT_CHECK(!o.hub.enabled || (le && te), "hub.enabled",
                  "the hub mesh needs a sharp leading and trailing edge (section.trailing_edge: closed)");
 
   PanelMesh m;

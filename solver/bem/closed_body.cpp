@@ -126,7 +126,7 @@ Eigen::MatrixXd RigidBodyNormals(const std::vector<PanelGeometry>& panels, const
 Status AddedMassMatrix(const ClosedBodySolver& solver, double rho, const Vec3& ref,
                        Eigen::Matrix<double, 6, 6>* added_mass) {
   HF_VERIFY(added_mass != nullptr, "added_mass must not be null");
-  HF_INPUT_CHECK(rho > 0.0 && std::isfinite(rho), "flow.density",
+  HF_INPUT_CHECK(rho > 0.0 && std::isfinite(rho), "rho",
                  "density must be > 0, got " << rho);
   const Eigen::MatrixXd nn = RigidBodyNormals(solver.panels(), ref);
   Eigen::MatrixXd phi;

@@ -96,7 +96,7 @@ Eigen::MatrixXd RigidBodyNormals(const std::vector<PanelGeometry>& panels, const
 /// in-plane axes the image moves the opposite way, so these entries are not those of the
 /// combined body; for a body attached to the wall (a half body open at the plane) they describe
 /// a motion that would detach it from the wall, and are of no physical use.
-/// \param rho fluid density [kg/m^3]
+/// \param rho fluid density [kg/m^3], > 0 (hf::InputError with key "rho" otherwise)
 Status AddedMassMatrix(const ClosedBodySolver& solver, double rho, const Vec3& ref,
                        Eigen::Matrix<double, 6, 6>* added_mass);
 

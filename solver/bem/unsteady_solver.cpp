@@ -77,7 +77,7 @@ UnsteadyPropellerSolver::UnsteadyPropellerSolver(const PanelMesh& mesh, double d
   if (std::abs(wake_angle - o.step_deg) > 1e-6 * o.step_deg) {
     std::ostringstream os;
     os << "unsteady: the wake panels span " << wake_angle << " deg but the step is " << o.step_deg
-       << " deg (mesh.wake.panel_angle_deg must equal the blade-angle step: one wake panel per step)";
+       << " deg (the wake panel angle of the mesh must equal the blade-angle step: one wake panel per step)";
     status_ = Status::Make(StatusCode::kInvalidInput, os.str());
     return;
   }

@@ -47,7 +47,7 @@ Assembler::Assembler(const SolidMesh& mesh, const Material& material, const std:
     : mesh_(mesh), material_(material) {
   const int nn = static_cast<int>(mesh.nodes.size());
   for (int n : constrained_nodes)
-    HF_INPUT_CHECK(n >= 0 && n < nn, "mesh.clamped_nodes",
+    HF_INPUT_CHECK(n >= 0 && n < nn, "clamped_nodes",
                    "clamped node " << n << " out of range [0, " << nn << ")");
   dofs_ = DofMap(nn, constrained_nodes);
   formulation_.reserve(mesh.elements.size());
@@ -59,7 +59,7 @@ Assembler::Assembler(const SolidMesh& mesh, const Material& material, const std:
 void Assembler::Validate() const {
   const int nn = static_cast<int>(mesh_.nodes.size());
   for (int e = 0; e < num_elements(); ++e) {
-    const std::string key = "mesh.elements[" + std::to_string(e) + "]";
+    const std::string key = "elements[" + std::to_string(e) + "]";
     const SolidElement& el = mesh_.elements[e];
     const Formulation f = formulation_[e];
     HF_INPUT_CHECK(static_cast<int>(el.nodes.size()) == NodeCount(f), key,

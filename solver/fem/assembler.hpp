@@ -54,8 +54,9 @@ struct FaceTraction {
 /// Assembles global matrices and load vectors of a SolidMesh for one material.
 class Assembler {
  public:
-  /// Constrains mesh.clamped_nodes. \throws hf::InputError ("mesh.elements[i]") for a wrong node
-  /// count, a node id out of range or a non-positive Jacobian (element id named).
+  /// Constrains mesh.clamped_nodes. \throws hf::InputError naming the field of the mesh,
+  /// "elements[i]" for a wrong node count, a node id out of range or a non-positive Jacobian
+  /// (element id named), "clamped_nodes" for a constrained node out of range.
   Assembler(const SolidMesh& mesh, const Material& material);
   /// As above with an explicit list of constrained nodes (patch tests).
   Assembler(const SolidMesh& mesh, const Material& material, const std::vector<int>& constrained_nodes);

@@ -8,12 +8,12 @@ namespace hf {
 
 IsotropicMaterial::IsotropicMaterial(double youngs_modulus, double poisson_ratio, double density)
     : youngs_modulus_(youngs_modulus), poisson_ratio_(poisson_ratio), density_(density) {
-  HF_INPUT_CHECK(std::isfinite(youngs_modulus) && youngs_modulus > 0.0, "material.youngs_modulus",
+  HF_INPUT_CHECK(std::isfinite(youngs_modulus) && youngs_modulus > 0.0, "youngs_modulus",
                  "Young's modulus E = " << youngs_modulus << " Pa; allowed range: E > 0");
   HF_INPUT_CHECK(std::isfinite(poisson_ratio) && poisson_ratio > -1.0 && poisson_ratio < 0.5,
-                 "material.poisson_ratio",
+                 "poisson_ratio",
                  "Poisson's ratio nu = " << poisson_ratio << "; allowed range: -1 < nu < 0.5");
-  HF_INPUT_CHECK(std::isfinite(density) && density > 0.0, "material.density",
+  HF_INPUT_CHECK(std::isfinite(density) && density > 0.0, "density",
                  "density rho = " << density << " kg/m^3; allowed range: rho > 0");
   const double E = youngs_modulus, nu = poisson_ratio;
   const double lambda = E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu));

@@ -29,10 +29,11 @@ class Material {
 /// \f$\lambda = E\nu/((1+\nu)(1-2\nu))\f$, \f$\mu = E/(2(1+\nu))\f$).
 class IsotropicMaterial final : public Material {
  public:
-  /// \param youngs_modulus E [Pa], E > 0 (key "material.youngs_modulus").
-  /// \param poisson_ratio nu [-], -1 < nu < 0.5 (key "material.poisson_ratio").
-  /// \param density rho [kg/m^3], rho > 0 (key "material.density").
-  /// \throws hf::InputError naming the key and the allowed range on a bad value.
+  /// \param youngs_modulus E [Pa], E > 0.
+  /// \param poisson_ratio nu [-], -1 < nu < 0.5.
+  /// \param density rho [kg/m^3], rho > 0.
+  /// \throws hf::InputError on a bad value, keyed by the parameter's name ("youngs_modulus",
+  /// "poisson_ratio", "density"), its message giving the allowed range.
   IsotropicMaterial(double youngs_modulus, double poisson_ratio, double density);
 
   Matrix6d Elasticity() const override { return D_; }

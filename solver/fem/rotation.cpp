@@ -12,10 +12,10 @@
 namespace hf {
 
 void RotationOptions::Validate() const {
-  HF_INPUT_CHECK(std::isfinite(rpm), "rotation.rpm", "rpm = " << rpm << " must be finite");
-  HF_INPUT_CHECK(axis.allFinite() && axis.norm() > 0, "rotation.axis",
+  HF_INPUT_CHECK(std::isfinite(rpm), "rpm", "rpm = " << rpm << " must be finite");
+  HF_INPUT_CHECK(axis.allFinite() && axis.norm() > 0, "axis",
                  "axis = (" << axis.transpose() << ") must be a finite non-zero vector");
-  HF_INPUT_CHECK(origin.allFinite(), "rotation.origin", "origin = (" << origin.transpose() << ") must be finite");
+  HF_INPUT_CHECK(origin.allFinite(), "origin", "origin = (" << origin.transpose() << ") must be finite");
 }
 
 double RotationOptions::Omega() const { return 2.0 * std::numbers::pi * rpm / 60.0; }

@@ -44,7 +44,8 @@ struct RotationOptions {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();      ///< a point X_0 on the shaft axis [m]
   bool spin_softening = true;     ///< include -Omega^2 M_P (in the static solve and in K_eff)
   bool stress_stiffening = true;  ///< include K_sigma of the centrifugal (+ extra) prestress
-  /// Throws hf::InputError (key "rotation.<field>") on a non-finite rpm or a zero/non-finite axis.
+  /// Throws hf::InputError (key: the field, "rpm", "axis" or "origin") on a non-finite rpm, a
+  /// zero/non-finite axis or a non-finite origin.
   void Validate() const;
   /// Omega = 2 pi rpm / 60 [rad/s].
   double Omega() const;

@@ -27,6 +27,7 @@
 #include "parametrization/core/output_folder.hpp"
 #include "parametrization/core/run_lock.hpp"
 #include "parametrization/meshing/vtu_writer.hpp"
+#include "studies/config/case_keys.hpp"
 #include "studies/config/enum_names.hpp"
 #include "studies/config/load.hpp"
 #include "studies/config/schema.hpp"
@@ -283,15 +284,16 @@ Status RunAnalysisGuarded(const RunConfig& config, const CaseMeshes& meshes, Ana
 CaseMeshes BuildCaseMeshes(const RunConfig& config) {
   CaseMeshes m;
   try {
+    // The lower layers key their errors by the field of the blade or of the mesh options.
     if (config.geometry_kind == GeometryKind::kPropeller) {
-      auto s = std::make_unique<PropellerSurface>(*config.propeller);
+      auto s = WithCaseKeys(PropellerCaseKeys(), [&] { return std::make_unique<PropellerSurface>(*config.propeller); });
       m.expanded_area_ratio = s->ExpandedAreaRatio();
       m.surface = std::move(s);
     } else {
-      m.surface = std::make_unique<FoilSurface>(*config.foil);
+      m.surface = WithCaseKeys(FoilCaseKeys(), [&] { return std::make_unique<FoilSurface>(*config.foil); });
     }
-    m.panels = BuildPanelMesh(*m.surface, config.mesh);
-    m.solid = BuildSolidMesh(*m.surface, m.panels, config.mesh);
+    m.panels = WithCaseKeys(MeshCaseKeys(), [&] { return BuildPanelMesh(*m.surface, config.mesh); });
+    m.solid = WithCaseKeys(MeshCaseKeys(), [&] { return BuildSolidMesh(*m.surface, m.panels, config.mesh); });
   } catch (const InputError& e) {
     throw LocateInputError(config, e);
   }

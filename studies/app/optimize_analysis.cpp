@@ -120,7 +120,7 @@ Status RunDrivers(AnalysisContext& ctx, PropellerProblem& problem, const Problem
     });
     DriverResult r;
     try {
-      r = Optimize(replay, name, dopt);
+      r = WithCaseKeys(DriverCaseKeys(c.optimize, name), [&] { return Optimize(replay, name, dopt); });
     } catch (const InputError& e) {
       return Status::Make(StatusCode::kInvalidInput, LocateInputError(c, e).what());
     }
@@ -164,14 +164,16 @@ Status OptimizeAnalysis(AnalysisContext& ctx) {
   const auto t_start = std::chrono::steady_clock::now();
   std::unique_ptr<PropellerProblem> problem;
   try {
-    problem = std::make_unique<PropellerProblem>(MakeProblemSetup(c));
+    PropellerProblemSetup start = MakeProblemSetup(c);  // its own errors name the case keys
+    problem = WithCaseKeys(ProblemCaseKeys(), [&] { return std::make_unique<PropellerProblem>(std::move(start)); });
   } catch (const InputError& e) {
     return Status::Make(StatusCode::kInvalidInput, LocateInputError(c, e).what());
   } catch (const Error& e) {
     return Status::Make(StatusCode::kFailure, e.what());
   }
   const PropellerProblemSetup& setup = problem->setup();
-  const ProblemDefinition def = ValidateProblem(*problem);
+  const ProblemDefinition def =
+      WithCaseKeys(DriverCaseKeys(c.optimize, c.optimize.driver), [&] { return ValidateProblem(*problem); });
   Json o = ProblemJson(c, *problem, def);
   ReportStart(ctx.out, c, *problem, def);
 

@@ -77,4 +77,36 @@ DriverOptions MakeDriverOptions(const OptimizeConfig& o, const std::atomic<bool>
   return dopt;
 }
 
+const CaseKeys& ProblemCaseKeys() {
+  static const CaseKeys k{"optimize",
+                          {{"design.variables", "optimize.variables"},
+                           {"design.rpm", "flow.rpm"},
+                           {"design.modes", "fem.modes"},
+                           {"design.ks_rho", "optimize.ks_rho"},
+                           {"design.stress_reference", "optimize", false},  // the start's, not a key
+                           {"design.force", "optimize.force_harmonic"},
+                           // Not checked by the constructor (EvaluateDesign reports them as a status):
+                           {"design", "optimize", false},
+                           {"objective", "optimize.objective"},
+                           {"ks_max_ratio", "optimize.ks_stress.max_ratio"},
+                           {"mass_max_ratio", "optimize.mass.max_ratio"},
+                           {"force_max_ratio", "optimize.force_harmonic.max_ratio"},
+                           {"frequencies", "optimize.frequencies.enabled"},
+                           {"constraint_guard", "optimize.constraint_tolerance"},
+                           {"gradient.central", "optimize.gradient.scheme"},
+                           {"gradient", "optimize.gradient"},
+                           {"windows.tracked_modes", "optimize.frequencies.modes"},
+                           {"windows", "optimize.frequencies"}}};
+  return k;
+}
+
+CaseKeys DriverCaseKeys(const OptimizeConfig& o, const std::string& driver) {
+  const bool compare = driver != o.driver && driver == o.compare_driver;
+  return {"optimize",
+          {{"optimizer.driver", compare ? "optimize.compare_driver" : "optimize.driver", false},
+           {"optimizer", "optimize", false},
+           {"design_variables", "optimize.variables", false},
+           {"constraints", "optimize", false}}};
+}
+
 }  // namespace hf

@@ -10,13 +10,17 @@
 #include "parametrization/core/error.hpp"
 #include "solver/coupling/added_mass.hpp"
 #include "solver/fem/stress.hpp"
+#include "studies/config/case_keys.hpp"
 
 namespace hf {
 
 using Json = nlohmann::ordered_json;
 
 IsotropicMaterial MakeMaterial(const RunConfig& c) {
-  return IsotropicMaterial(c.material.youngs_modulus, c.material.poisson_ratio, c.material.density);
+  // IsotropicMaterial keys its errors by its parameters, the keys of the section material.
+  return WithCaseKeys(CaseKeys{"material", {}}, [&] {
+    return IsotropicMaterial(c.material.youngs_modulus, c.material.poisson_ratio, c.material.density);
+  });
 }
 
 RotationOptions Rotation(const RunConfig& c, double rpm) {

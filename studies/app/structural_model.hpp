@@ -23,6 +23,7 @@
 
 namespace hf {
 
+/// The case's material; a bad value is an hf::InputError keyed material.youngs_modulus etc.
 IsotropicMaterial MakeMaterial(const RunConfig& c);
 
 /// Shaft rotation about +x at `rpm` with the case's fem.spin_softening / fem.stress_stiffening.

@@ -1,6 +1,7 @@
 // Loader: geometry.propeller.* with its radial tables (inline or CSV), geometry.foil.* (loader.hpp).
 #include "parametrization/geometry/radial_distribution.hpp"
 #include "parametrization/geometry/section.hpp"
+#include "studies/config/case_keys.hpp"
 #include "studies/config/enum_names.hpp"
 #include "studies/config/key_path.hpp"
 #include "studies/config/loader.hpp"
@@ -151,7 +152,7 @@ PropellerParams Loader::BuildPropeller(const Tables& t, const std::string& name)
   prop.section = SectionShape(ParseThicknessForm(Str(p + "section.thickness"), p + "section.thickness"),
                               ParseMeanlineForm(Str(p + "section.meanline"), p + "section.meanline"),
                               *FromName(kTrailingEdgeNames, Str(p + "section.trailing_edge")));
-  prop.Validate();
+  WithCaseKeys(PropellerCaseKeys(), [&] { prop.Validate(); });
   return prop;
 }
 
@@ -170,7 +171,7 @@ FoilParams Loader::BuildFoil(const std::string& name) const {
   foil.section = SectionShape(ParseThicknessForm(Str(f + "section.thickness"), f + "section.thickness"),
                               ParseMeanlineForm(Str(f + "section.meanline"), f + "section.meanline"),
                               *FromName(kTrailingEdgeNames, Str(f + "section.trailing_edge")));
-  foil.Validate();
+  WithCaseKeys(FoilCaseKeys(), [&] { foil.Validate(); });
   return foil;
 }
 

@@ -1,5 +1,6 @@
 // Loader: mesh.* (loader.hpp).
 #include "parametrization/meshing/mesh_options.hpp"
+#include "studies/config/case_keys.hpp"
 #include "studies/config/loader.hpp"
 #include "studies/config/scalar_text.hpp"
 
@@ -30,7 +31,7 @@ MeshOptions Loader::BuildMesh() const {
   m.hub.downstream_panels = Int("mesh.hub.downstream_panels");
   m.fe_element = ParseFeElement(Str("mesh.fe.element"), "mesh.fe.element");
   m.fe_layers = Int("mesh.fe.layers");
-  m.Validate();
+  WithCaseKeys(MeshCaseKeys(), [&] { m.Validate(); });
   return m;
 }
 

@@ -20,8 +20,8 @@ Panel BlankPanel() {
 }  // namespace
 
 PanelMesh MakeCubeSphereMesh(double radius, int n, CubeSphereMapping mapping) {
-  HF_INPUT_CHECK(n >= 1, "mesh.n", "cube-sphere needs n >= 1 panels per face edge, got " << n);
-  HF_INPUT_CHECK(radius > 0.0, "mesh.radius", "cube-sphere radius must be > 0, got " << radius);
+  HF_INPUT_CHECK(n >= 1, "n", "cube-sphere needs n >= 1 panels per face edge, got " << n);
+  HF_INPUT_CHECK(radius > 0.0, "radius", "cube-sphere radius must be > 0, got " << radius);
   PanelMesh mesh;
   std::map<std::tuple<int, int, int>, int> lattice_to_node;
   auto node_of = [&](const std::array<int, 3>& ijk) {
@@ -67,7 +67,7 @@ PanelMesh MakeCubeSphereMesh(double radius, int n, CubeSphereMapping mapping) {
 }
 
 PanelMesh MakeHemisphereMesh(double radius, int n, CubeSphereMapping mapping) {
-  HF_INPUT_CHECK(n >= 2 && n % 2 == 0, "mesh.n",
+  HF_INPUT_CHECK(n >= 2 && n % 2 == 0, "n",
                  "hemisphere needs an even n >= 2 panels per cube-face edge, got " << n);
   const PanelMesh full = MakeCubeSphereMesh(radius, n, mapping);
   // With n even no panel straddles y = 0: a panel's nodes are all y >= 0 or all y <= 0, and the
@@ -91,7 +91,7 @@ PanelMesh MakeHemisphereMesh(double radius, int n, CubeSphereMapping mapping) {
 }
 
 PanelMesh MakeEllipsoidCubeMesh(double a, double b, double c, int n, CubeSphereMapping mapping) {
-  HF_INPUT_CHECK(a > 0.0 && b > 0.0 && c > 0.0, "mesh.semi_axes",
+  HF_INPUT_CHECK(a > 0.0 && b > 0.0 && c > 0.0, "semi_axes",
                  "ellipsoid semi-axes must be > 0, got " << a << ", " << b << ", " << c);
   PanelMesh mesh = MakeCubeSphereMesh(1.0, n, mapping);
   for (auto& x : mesh.nodes) x = Vec3(a * x.x(), b * x.y(), c * x.z());
@@ -100,9 +100,9 @@ PanelMesh MakeEllipsoidCubeMesh(double a, double b, double c, int n, CubeSphereM
 }
 
 PanelMesh MakeSpheroidMesh(double a, double b, int n_axial, int n_circ) {
-  HF_INPUT_CHECK(n_axial >= 2, "mesh.n_axial", "spheroid needs n_axial >= 2, got " << n_axial);
-  HF_INPUT_CHECK(n_circ >= 3, "mesh.n_circ", "spheroid needs n_circ >= 3, got " << n_circ);
-  HF_INPUT_CHECK(a > 0.0 && b > 0.0, "mesh.semi_axes",
+  HF_INPUT_CHECK(n_axial >= 2, "n_axial", "spheroid needs n_axial >= 2, got " << n_axial);
+  HF_INPUT_CHECK(n_circ >= 3, "n_circ", "spheroid needs n_circ >= 3, got " << n_circ);
+  HF_INPUT_CHECK(a > 0.0 && b > 0.0, "semi_axes",
                  "spheroid semi-axes must be > 0, got " << a << ", " << b);
   PanelMesh mesh;
   // Node (i, k): i = 0 (x = -a pole) .. n_axial (x = +a pole), k = 0..n_circ-1.

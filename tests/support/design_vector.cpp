@@ -8,7 +8,7 @@ DesignVector::DesignVector(PropellerParams baseline, std::vector<BladeVariable> 
     : base_(std::move(baseline)), vars_(std::move(variables)) {
   for (std::size_t i = 0; i < vars_.size(); ++i) {
     const auto& v = vars_[i];
-    const std::string key = "optimize.variables[" + std::to_string(i) + "]";
+    const std::string key = "variables[" + std::to_string(i) + "]";
     HF_INPUT_CHECK(!v.name.empty(), key + ".name", "design variable " << i << " has no name");
     for (std::size_t j = 0; j < i; ++j)
       HF_INPUT_CHECK(vars_[j].name != v.name, key + ".name", "design variable name '" << v.name << "' is used twice");
@@ -40,7 +40,7 @@ PropellerParams DesignVector::Apply(const std::vector<double>& x) const {
   PropellerParams p = base_;
   for (std::size_t i = 0; i < vars_.size(); ++i) {
     const auto& v = vars_[i];
-    HF_INPUT_CHECK(x[i] >= v.lower && x[i] <= v.upper, "optimize.variables[" + std::to_string(i) + "]",
+    HF_INPUT_CHECK(x[i] >= v.lower && x[i] <= v.upper, "variables[" + std::to_string(i) + "]",
                    "design variable '" << v.name << "' = " << x[i] << " is outside [" << v.lower << ", "
                                        << v.upper << "]");
     ApplyBladeVariable(v, x[i], &p);

@@ -247,7 +247,7 @@ TEST(WakeField, GridInputErrorsNameTheProblem) {
   try {
     WakeField::FromGrid(r, {0, 90, 200, 270}, grid({0, 90, 200, 270}));
   } catch (const InputError& e) {
-    EXPECT_EQ(e.key(), "wake.angles");
+    EXPECT_EQ(e.key(), "angles_deg");
   }
 }
 

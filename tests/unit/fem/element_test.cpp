@@ -73,10 +73,10 @@ TEST(Material, IsotropicMatrixAndValidation) {
     }
     return std::string("no throw");
   };
-  EXPECT_EQ(key_of([] { IsotropicMaterial(0.0, 0.3, 1.0); }), "material.youngs_modulus");
-  EXPECT_EQ(key_of([] { IsotropicMaterial(1.0, 0.5, 1.0); }), "material.poisson_ratio");
-  EXPECT_EQ(key_of([] { IsotropicMaterial(1.0, -1.0, 1.0); }), "material.poisson_ratio");
-  EXPECT_EQ(key_of([] { IsotropicMaterial(1.0, 0.3, -2.0); }), "material.density");
+  EXPECT_EQ(key_of([] { IsotropicMaterial(0.0, 0.3, 1.0); }), "youngs_modulus");
+  EXPECT_EQ(key_of([] { IsotropicMaterial(1.0, 0.5, 1.0); }), "poisson_ratio");
+  EXPECT_EQ(key_of([] { IsotropicMaterial(1.0, -1.0, 1.0); }), "poisson_ratio");
+  EXPECT_EQ(key_of([] { IsotropicMaterial(1.0, 0.3, -2.0); }), "density");
   try {
     IsotropicMaterial(1.0, 0.7, 1.0);
   } catch (const InputError& e) {

@@ -68,7 +68,7 @@ TEST(Assembler, NegativeJacobianNamesElement) {
     const Assembler as(mesh, kAlu);
     FAIL() << "inverted element accepted";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.key(), "mesh.elements[3]");
+    EXPECT_EQ(e.key(), "elements[3]");
     EXPECT_NE(std::string(e.what()).find("element 3"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("Jacobian"), std::string::npos) << e.what();
   }

@@ -63,7 +63,9 @@ TEST(FrequencyWindowValidate, TheStudySetupIsValid) {
 
 TEST(FrequencyWindowValidate, BadValuesNameTheKeyAndTheRange) {
   // Reference: the ranges documented in frequency_windows.cpp / schema (orders [1, 200] and [1, 50],
-  // margin [0, 0.5), rpm range containing the design rpm, modes [1, 50]).
+  // margin [0, 0.5), rpm range containing the design rpm, modes [1, 50]). The key is the field of
+  // FrequencyWindowSetup (studies/ maps it to optimize.frequencies.*); a bad rpm range names its
+  // wrong end.
   struct Case {
     const char* what;
     std::function<void(FrequencyWindowSetup&)> edit;
@@ -72,27 +74,27 @@ TEST(FrequencyWindowValidate, BadValuesNameTheKeyAndTheRange) {
   };
   const std::vector<Case> cases = {
       {"no orders", [](FrequencyWindowSetup& s) { s.shaft_orders = {}; s.blade_orders = {}; },
-       "optimize.frequencies.shaft_orders", "at least one excitation order"},
-      {"shaft order 0", [](FrequencyWindowSetup& s) { s.shaft_orders = {0}; }, "optimize.frequencies.shaft_orders",
+       "shaft_orders", "at least one excitation order"},
+      {"shaft order 0", [](FrequencyWindowSetup& s) { s.shaft_orders = {0}; }, "shaft_orders",
        "order 0 is outside [1, 200]"},
-      {"shaft order 201", [](FrequencyWindowSetup& s) { s.shaft_orders = {201}; }, "optimize.frequencies.shaft_orders",
+      {"shaft order 201", [](FrequencyWindowSetup& s) { s.shaft_orders = {201}; }, "shaft_orders",
        "order 201 is outside [1, 200]"},
-      {"blade order 51", [](FrequencyWindowSetup& s) { s.blade_orders = {51}; }, "optimize.frequencies.blade_orders",
+      {"blade order 51", [](FrequencyWindowSetup& s) { s.blade_orders = {51}; }, "blade_orders",
        "order 51 is outside [1, 50]"},
-      {"margin 0.5", [](FrequencyWindowSetup& s) { s.margin = 0.5; }, "optimize.frequencies.margin",
+      {"margin 0.5", [](FrequencyWindowSetup& s) { s.margin = 0.5; }, "margin",
        "margin 0.5 is outside [0, 0.5)"},
-      {"margin -0.1", [](FrequencyWindowSetup& s) { s.margin = -0.1; }, "optimize.frequencies.margin",
+      {"margin -0.1", [](FrequencyWindowSetup& s) { s.margin = -0.1; }, "margin",
        "outside [0, 0.5)"},
-      {"rpm_min above rpm", [](FrequencyWindowSetup& s) { s.rpm_min = 1060; }, "optimize.frequencies.rpm_range",
+      {"rpm_min above rpm", [](FrequencyWindowSetup& s) { s.rpm_min = 1060; }, "rpm_min",
        "[1060, 1070] must contain the design rpm 1050"},
-      {"rpm_max below rpm", [](FrequencyWindowSetup& s) { s.rpm_max = 1040; }, "optimize.frequencies.rpm_range",
+      {"rpm_max below rpm", [](FrequencyWindowSetup& s) { s.rpm_max = 1040; }, "rpm_max",
        "must contain the design rpm 1050"},
-      {"rpm_min zero", [](FrequencyWindowSetup& s) { s.rpm_min = 0; }, "optimize.frequencies.rpm_range", "positive"},
-      {"no modes", [](FrequencyWindowSetup& s) { s.tracked_modes = {}; }, "optimize.frequencies.modes",
+      {"rpm_min zero", [](FrequencyWindowSetup& s) { s.rpm_min = 0; }, "rpm_min", "positive"},
+      {"no modes", [](FrequencyWindowSetup& s) { s.tracked_modes = {}; }, "tracked_modes",
        "track at least one mode"},
-      {"mode 0", [](FrequencyWindowSetup& s) { s.tracked_modes = {0}; }, "optimize.frequencies.modes",
+      {"mode 0", [](FrequencyWindowSetup& s) { s.tracked_modes = {0}; }, "tracked_modes",
        "mode number 0 is outside [1, 50]"},
-      {"mode 51", [](FrequencyWindowSetup& s) { s.tracked_modes = {1, 51}; }, "optimize.frequencies.modes",
+      {"mode 51", [](FrequencyWindowSetup& s) { s.tracked_modes = {1, 51}; }, "tracked_modes",
        "mode number 51 is outside [1, 50]"},
   };
   for (const Case& c : cases) {
@@ -186,7 +188,7 @@ TEST(ChooseWindows, OverlappingMarginBandsThrowNamingTheModeAndBothOrders) {
   s.rpm_min = s.rpm_max = s.rpm;
   std::string key;
   const std::string msg = InputErrorOf([&] { ChooseWindows(s, Freqs({2.5 * 17.5})); }, &key);
-  EXPECT_EQ(key, "optimize.frequencies.margin");
+  EXPECT_EQ(key, "margin");
   EXPECT_TRUE(Contains(msg, "mode 1")) << msg;
   EXPECT_TRUE(Contains(msg, "between orders 2 and 3")) << msg;
   EXPECT_TRUE(Contains(msg, "no window")) << msg;
@@ -212,7 +214,7 @@ TEST(ChooseWindows, ATrackedModeThatWasNotComputedIsAnInputError) {
   s.tracked_modes = {3};
   std::string key;
   const std::string msg = InputErrorOf([&] { ChooseWindows(s, Freqs({80.0, 150.0})); }, &key);
-  EXPECT_EQ(key, "optimize.frequencies.modes");
+  EXPECT_EQ(key, "tracked_modes");
   EXPECT_TRUE(Contains(msg, "mode 3 is tracked but only 2 modes are computed")) << msg;
 }
 

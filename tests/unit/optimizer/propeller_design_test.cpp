@@ -115,7 +115,8 @@ TEST(PropellerDesignSetupValidate, AValidSetupPasses) {
 
 TEST(PropellerDesignSetupValidate, BadVariablesNameTheEntryAndTheProblem) {
   // Reference: header, errors for empty and duplicate names, lower > upper, bounds without the start
-  // value (0 for offset and linear, 1 for scale), a station index outside [-1, stations - 1].
+  // value (0 for offset and linear, 1 for scale), a station index outside [-1, stations - 1]; the
+  // key is the field of PropellerDesignSetup, variables[i].*.
   struct Case {
     const char* what;
     std::vector<PropellerVariable> vars;
@@ -124,28 +125,28 @@ TEST(PropellerDesignSetupValidate, BadVariablesNameTheEntryAndTheProblem) {
   };
   const PropellerVariable ok = Blade("pitch", BladeQuantity::kPitch, -1, Mode::kOffset, -0.05, 0.05);
   const std::vector<Case> cases = {
-      {"empty name", {ok, Blade("", BladeQuantity::kChord, -1, Mode::kScale, 0.9, 1.1)}, "optimize.variables[1].name",
+      {"empty name", {ok, Blade("", BladeQuantity::kChord, -1, Mode::kScale, 0.9, 1.1)}, "variables[1].name",
        {"design variable 1 has no name"}},
-      {"duplicate name", {ok, Blade("pitch", BladeQuantity::kChord, -1, Mode::kScale, 0.9, 1.1)}, "optimize.variables[1].name",
+      {"duplicate name", {ok, Blade("pitch", BladeQuantity::kChord, -1, Mode::kScale, 0.9, 1.1)}, "variables[1].name",
        {"'pitch'", "used twice"}},
-      {"lower above upper", {Blade("chord", BladeQuantity::kChord, -1, Mode::kScale, 1.2, 0.9)}, "optimize.variables[0].lower",
+      {"lower above upper", {Blade("chord", BladeQuantity::kChord, -1, Mode::kScale, 1.2, 0.9)}, "variables[0].lower",
        {"'chord'", "lower = 1.2", "upper = 0.9"}},
-      {"NaN bound", {Blade("chord", BladeQuantity::kChord, -1, Mode::kScale, std::nan(""), 1.1)}, "optimize.variables[0].lower",
+      {"NaN bound", {Blade("chord", BladeQuantity::kChord, -1, Mode::kScale, std::nan(""), 1.1)}, "variables[0].lower",
        {"finite"}},
-      {"scale without 1", {Blade("chord", BladeQuantity::kChord, -1, Mode::kScale, 1.1, 1.5)}, "optimize.variables[0].lower",
+      {"scale without 1", {Blade("chord", BladeQuantity::kChord, -1, Mode::kScale, 1.1, 1.5)}, "variables[0].lower",
        {"[1.1, 1.5]", "baseline value 1", "scale factors start at 1"}},
-      {"offset without 0", {Blade("pitch", BladeQuantity::kPitch, -1, Mode::kOffset, 0.01, 0.05)}, "optimize.variables[0].lower",
+      {"offset without 0", {Blade("pitch", BladeQuantity::kPitch, -1, Mode::kOffset, 0.01, 0.05)}, "variables[0].lower",
        {"baseline value 0", "offsets start at 0"}},
-      {"linear without 0", {Blade("skew", BladeQuantity::kSkew, -1, Mode::kLinear, -20, -5)}, "optimize.variables[0].lower",
+      {"linear without 0", {Blade("skew", BladeQuantity::kSkew, -1, Mode::kLinear, -20, -5)}, "variables[0].lower",
        {"baseline value 0", "offsets start at 0"}},
-      {"linear scale-like bounds", {Blade("skew", BladeQuantity::kSkew, -1, Mode::kLinear, 0.5, 1.5)}, "optimize.variables[0].lower",
+      {"linear scale-like bounds", {Blade("skew", BladeQuantity::kSkew, -1, Mode::kLinear, 0.5, 1.5)}, "variables[0].lower",
        {"baseline value 0"}},
-      {"station 10 of 10", {Blade("chord", BladeQuantity::kChord, 10, Mode::kScale, 0.9, 1.1)}, "optimize.variables[0].index",
+      {"station 10 of 10", {Blade("chord", BladeQuantity::kChord, 10, Mode::kScale, 0.9, 1.1)}, "variables[0].index",
        {"control index 10", "outside [-1, 9]", "10 stations of chord"}},
-      {"station -2", {Blade("camber", BladeQuantity::kCamber, -2, Mode::kOffset, -0.01, 0.01)}, "optimize.variables[0].index",
+      {"station -2", {Blade("camber", BladeQuantity::kCamber, -2, Mode::kOffset, -0.01, 0.01)}, "variables[0].index",
        {"control index -2", "camber"}},
-      {"E scale without 1", {YoungsModulus(1.1, 2)}, "optimize.variables[0].lower", {"scale factors start at 1"}},
-      {"E scale down to 0", {YoungsModulus(0, 2)}, "optimize.variables[0].lower", {"Young's modulus", "above 0"}},
+      {"E scale without 1", {YoungsModulus(1.1, 2)}, "variables[0].lower", {"scale factors start at 1"}},
+      {"E scale down to 0", {YoungsModulus(0, 2)}, "variables[0].lower", {"Young's modulus", "above 0"}},
   };
   for (const Case& c : cases) {
     PropellerDesignSetup s = SmallSetup(c.vars);
@@ -163,19 +164,19 @@ TEST(PropellerDesignSetupValidate, SetupValuesOutsideTheVariables) {
   PropellerDesignSetup s = SmallSetup({ok});
   s.rpm = 0;
   InputErrorOf([&] { s.Validate(); }, &key);
-  EXPECT_EQ(key, "flow.rpm");
+  EXPECT_EQ(key, "rpm");  // the fields of PropellerDesignSetup (studies/ maps them to case keys)
   s = SmallSetup({ok});
   s.modes = 0;
   InputErrorOf([&] { s.Validate(); }, &key);
-  EXPECT_EQ(key, "optimize.frequencies.modes");
+  EXPECT_EQ(key, "modes");
   s = SmallSetup({ok});
   s.ks_rho = 0;
   InputErrorOf([&] { s.Validate(); }, &key);
-  EXPECT_EQ(key, "optimize.ks_rho");
+  EXPECT_EQ(key, "ks_rho");
   s = SmallSetup({ok});
   s.stress_reference = -1;
   InputErrorOf([&] { s.Validate(); }, &key);
-  EXPECT_EQ(key, "optimize.stress_reference");
+  EXPECT_EQ(key, "stress_reference");
 }
 
 // ----------------------------------------------------------------------- DesignParams, linear mode
@@ -270,7 +271,7 @@ TEST(EvaluateDesign, ABladeTheGeneratorRefusesIsAnInvalidInputStatusNotAThrow) {
   // DesignParams throws the same as an InputError.
   std::string key;
   InputErrorOf([&] { DesignParams(s, Vec({-0.5}), nullptr); }, &key);
-  EXPECT_TRUE(Contains(key, "chord_over_D")) << key;
+  EXPECT_EQ(key, "chord[0]");  // the member PropellerParams::chord at station 0
 }
 
 TEST(EvaluateDesign, ANonFiniteDesignIsAnInvalidInputStatus) {
@@ -372,7 +373,8 @@ TEST(PropellerProblem, TheUnevaluableStartIsAnErrorWithTheStatusMessage) {
 
 TEST(PropellerProblem, BadSetupsAreInputErrorsBeforeAnyEvaluation) {
   // Reference: header and propeller_problem.cpp — gradient step in (0, 0.1], at least one variable,
-  // constraint guard in [0, 0.1), force functionals need the force harmonic, valid windows.
+  // constraint guard in [0, 0.1), force functionals need the force harmonic, valid windows; the key
+  // is the field of PropellerProblemSetup (design.*, windows.* for the nested setups).
   struct Case {
     const char* what;
     std::function<void(PropellerProblemSetup&)> edit;
@@ -380,18 +382,19 @@ TEST(PropellerProblem, BadSetupsAreInputErrorsBeforeAnyEvaluation) {
     const char* fragment;
   };
   const std::vector<Case> cases = {
-      {"step 0.5", [](PropellerProblemSetup& s) { s.gradient.step = 0.5; }, "optimize.gradient.step", "outside (0, 0.1]"},
-      {"step 0", [](PropellerProblemSetup& s) { s.gradient.step = 0; }, "optimize.gradient.step", "outside (0, 0.1]"},
-      {"no variables", [](PropellerProblemSetup& s) { s.design.variables.clear(); }, "optimize.variables",
+      {"step 0.5", [](PropellerProblemSetup& s) { s.gradient.step = 0.5; }, "gradient.step", "outside (0, 0.1]"},
+      {"step 0", [](PropellerProblemSetup& s) { s.gradient.step = 0; }, "gradient.step", "outside (0, 0.1]"},
+      {"no variables", [](PropellerProblemSetup& s) { s.design.variables.clear(); }, "design.variables",
        "at least one design variable"},
-      {"guard 0.2", [](PropellerProblemSetup& s) { s.constraint_guard = 0.2; }, "optimize.constraint_tolerance",
+      {"guard 0.2", [](PropellerProblemSetup& s) { s.constraint_guard = 0.2; }, "constraint_guard",
        "outside [0, 0.1)"},
       {"force objective", [](PropellerProblemSetup& s) { s.objective = DesignFunctional::kForceHarmonic; },
-       "optimize.force_harmonic", "flow.wake_file"},
+       "design.force.enabled", "a wake field"},
       {"bad margin", [](PropellerProblemSetup& s) { s.frequencies = true; s.windows.margin = 0.7; },
-       "optimize.frequencies.margin", "outside [0, 0.5)"},
-      {"bad variable", [](PropellerProblemSetup& s) { s.design.variables[0].lower = 0.01; }, "optimize.variables[0].lower",
+       "windows.margin", "outside [0, 0.5)"},
+      {"bad variable", [](PropellerProblemSetup& s) { s.design.variables[0].lower = 0.01; }, "design.variables[0].lower",
        "baseline value 0"},
+      {"bad rpm", [](PropellerProblemSetup& s) { s.design.rpm = 0; }, "design.rpm", "shaft speed"},
   };
   for (const Case& c : cases) {
     PropellerProblemSetup s = UnevaluableSetup();

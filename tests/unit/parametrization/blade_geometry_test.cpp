@@ -88,7 +88,7 @@ TEST(Propeller, SkewAndRakeMoveTheMidChordPoint) {
 }
 
 TEST(PropellerValidate, BadInputsNameTheStation) {
-  // Each inconsistent geometry is an InputError with the key of the offending entry.
+  // Each inconsistent geometry is an InputError keyed by the offending member (and station).
   auto expect_error = [](PropellerParams p, const std::string& key, const std::string& fragment) {
     try {
       p.Validate();
@@ -103,23 +103,23 @@ TEST(PropellerValidate, BadInputsNameTheStation) {
   std::swap(r[3], r[4]);  // r/R not increasing at station 4
   PropellerParams q = p;
   q.chord = RadialDistribution(DistributionKind::kLinear, r, p.chord.values());
-  expect_error(q, "geometry.propeller.distributions.r_over_R[4]", "must increase");
+  expect_error(q, "chord.abscissae[4]", "must increase");
   auto c = p.chord.values();
   c[5] = -0.01;  // chord <= 0 inside the blade
   q = p;
   q.chord = RadialDistribution(DistributionKind::kCubicSpline, p.chord.abscissae(), c);
-  expect_error(q, "geometry.propeller.distributions.chord_over_D[5]", "must be > 0");
+  expect_error(q, "chord[5]", "must be > 0");
   auto t = p.thickness.values();
   t[2] = 1.2;  // t0 >= chord
   q = p;
   q.thickness = RadialDistribution(DistributionKind::kCubicSpline, p.thickness.abscissae(), t);
-  expect_error(q, "geometry.propeller.distributions.thickness[2]", "t0 >= chord");
+  expect_error(q, "thickness[2]", "t0 >= chord");
   q = p;
   q.blades = 0;
-  expect_error(q, "geometry.propeller.blades", "[1, 12]");
+  expect_error(q, "blades", "[1, 12]");
   q = p;
   q.tip_cut = 1.0;  // zero tip chord inside the blade
-  expect_error(q, "geometry.propeller.distributions.chord_over_D[9]", "tip_cut < 1");
+  expect_error(q, "chord[9]", "tip_cut < 1");
 }
 
 TEST(Foil, TwistAndPlanform) {

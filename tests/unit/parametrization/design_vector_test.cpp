@@ -44,7 +44,7 @@ TEST(DesignVector, BadDesignsAreInputErrors) {
     dv.Apply({-0.9});
     ADD_FAILURE();
   } catch (const InputError& e) {
-    EXPECT_NE(e.key().find("chord_over_D"), std::string::npos) << e.key();
+    EXPECT_EQ(e.key().rfind("chord", 0), 0u) << e.key();  // the member PropellerParams::chord
   }
   EXPECT_THROW(DesignVector(base, {dc, dc}), InputError);
   BladeVariable bad{"x", BladeQuantity::kPitch, 12, BladeVariable::Mode::kOffset, -1, 1};

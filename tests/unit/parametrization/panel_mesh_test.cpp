@@ -188,12 +188,12 @@ TEST(MeshOptions, BadValues) {
   };
   MeshOptions o;
   o.chordwise_panels = 41;
-  EXPECT_NE(key_of(o).find("mesh.chordwise_panels: chordwise_panels = 41 must be even"), std::string::npos) << key_of(o);
+  EXPECT_EQ(key_of(o).rfind("chordwise_panels: chordwise_panels = 41 must be even", 0), 0u) << key_of(o);
   o.chordwise_panels = 2;
   EXPECT_NE(key_of(o).find("[4, 400]"), std::string::npos);
   o = MeshOptions();
   o.spanwise_panels = 1;
-  EXPECT_NE(key_of(o).find("mesh.spanwise_panels: a one-layer hex20r"), std::string::npos) << key_of(o);
+  EXPECT_EQ(key_of(o).rfind("spanwise_panels: a one-layer hex20r", 0), 0u) << key_of(o);
   o.fe_element = FeElement::kHex20;
   EXPECT_EQ(key_of(o), "ok");
   o = MeshOptions();

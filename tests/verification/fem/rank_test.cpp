@@ -56,7 +56,7 @@ TEST(RankC3D20R, OneElementWideStripIsRefused) {
     ADD_FAILURE() << "spanwise_panels = 1 with one hex20r layer was accepted";
   } catch (const InputError& e) {
     // Reference: MeshOptions::Validate rule (docs/theory.md 5.2): key and reason named.
-    EXPECT_EQ(e.key(), "mesh.spanwise_panels");
+    EXPECT_EQ(e.key(), "spanwise_panels");  // the field (studies/ adds the section mesh)
     EXPECT_NE(std::string(e.what()).find("spurious"), std::string::npos) << e.what();
   }
   o.spanwise_panels = 2;
