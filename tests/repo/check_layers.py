@@ -10,7 +10,11 @@ Checks, over every tracked .cpp/.hpp outside tests/:
      through solver/coupling/propeller_evaluation.hpp);
   4. studies/config includes no solver and no optimizer header;
   5. the BEM's internal shaft speed kSolverRps is named only inside solver/bem;
-  6. no source file is longer than 600 lines.
+  6. no source file is longer than 600 lines;
+  7. no key of the case file below studies/: in the code (not the comments) of parametrization/,
+     solver/ and optimizer/, no string literal starts with a section of the case file and a dot
+     ("mesh.", "flow.", "optimize.", ...). Those layers key an hf::InputError by the field of the
+     object they check; studies/ puts the section back (studies/config/case_keys.hpp).
 Prints every violation with file:line and exits 1 when there is one.
 
     python3 tests/repo/check_layers.py [ROOT]
@@ -25,6 +29,13 @@ import tempfile
 MAX_LINES = 600
 SOURCE_DIRS = ("parametrization", "solver", "optimizer", "studies")
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
+# The top-level sections of the case file (studies/config/schema.cpp) and the layers that must not
+# name their keys.
+CASE_SECTIONS = ("mesh", "geometry", "material", "flow", "optimize", "fem", "coupling", "bem", "unsteady",
+                 "loads", "campbell", "output", "case")
+CASE_KEY = re.compile(r"(%s)\." % "|".join(CASE_SECTIONS))
+NO_CASE_KEYS = ("parametrization/", "solver/", "optimizer/")
+RAW_STRING = re.compile(r'(?:u8|[uUL])?R"([^()\\ ]{0,16})\(')
 
 
 def layer(folder):
@@ -48,6 +59,59 @@ def layer(folder):
     return None
 
 
+def string_literals(text):
+    """(line, content) of every string literal in C++ source `text`, outside comments and #include
+    lines. Handles escapes, raw strings R"d(...)d", character literals and digit separators."""
+    out = []
+    i, n, line = 0, len(text), 1
+    while i < n:
+        c = text[i]
+        if c == "\n":
+            line += 1
+            i += 1
+        elif text.startswith("//", i):
+            j = text.find("\n", i)
+            i = n if j < 0 else j
+        elif text.startswith("/*", i):
+            j = text.find("*/", i + 2)
+            j = n if j < 0 else j + 2
+            line += text.count("\n", i, j)
+            i = j
+        elif c == "#" and text[text.rfind("\n", 0, i) + 1:i].strip() == "" and \
+                re.match(r"#\s*include\b", text[i:i + 40]):
+            j = text.find("\n", i)
+            i = n if j < 0 else j
+        elif c == '"':
+            start = text.rfind("\n", 0, i) + 1
+            m = RAW_STRING.search(text, max(start, i - 3), i + 18)
+            if m and m.end() > i and m.start() <= i:
+                end = text.find(")" + m.group(1) + '"', m.end())
+                end = n if end < 0 else end
+                out.append((line, text[m.end():end]))
+                line += text.count("\n", i, end)
+                i = end + len(m.group(1)) + 2
+                continue
+            j = i + 1
+            while j < n and text[j] != '"' and text[j] != "\n":
+                j += 2 if text[j] == "\\" else 1
+            out.append((line, text[i + 1:j]))
+            i = j + 1
+        elif c == "'":
+            k = i
+            while k > 0 and (text[k - 1].isalnum() or text[k - 1] in "_.'"):
+                k -= 1
+            if k < i and text[k].isdigit():  # a digit separator (1'000)
+                i += 1
+                continue
+            j = i + 1
+            while j < n and text[j] != "'" and text[j] != "\n":
+                j += 2 if text[j] == "\\" else 1
+            i = j + 1
+        else:
+            i += 1
+    return out
+
+
 def sources(root):
     for top in SOURCE_DIRS:
         for dirpath, _, files in os.walk(os.path.join(root, top)):
@@ -63,7 +127,13 @@ def check(root):
     for rel in sources(root):
         folder = os.path.dirname(rel)
         with open(os.path.join(root, rel), encoding="utf-8") as f:
-            lines = f.read().split("\n")
+            text = f.read()
+        lines = text.split("\n")
+        if rel.startswith(NO_CASE_KEYS):
+            for number, literal in string_literals(text):
+                if CASE_KEY.match(literal):
+                    problems.append(f'{rel}:{number}: the case-file key "{literal}" below studies/ '
+                                    "(key the error by the field; studies/ adds the section)")
         if len(lines) - 1 > MAX_LINES:
             problems.append(f"{rel}: {len(lines) - 1} lines (at most {MAX_LINES})")
         for number, line in enumerate(lines, 1):
@@ -106,15 +176,31 @@ def self_test():
         write("studies/config/e.cpp", '#include "solver/bem/steady_solver.hpp"\n')
         write("solver/coupling/f.cpp", "constexpr double kSolverRps = 10.0;\n")
         write("studies/app/g.cpp", "int x;\n" * (MAX_LINES + 1))
+        write("parametrization/meshing/h.cpp",
+              '// the key "mesh.fe.layers" in a comment is harmless\n'
+              '/* and "flow.rpm" in a\n   block "optimize.ks_rho" comment */\n'
+              'const char* k = "mesh.chordwise_panels";\n'
+              "char q = '\"'; int big = 1'000; const char* ok = \"chordwise_panels\"; // \"fem.modes\"\n"
+              'const std::string p = "geometry.propeller." + std::string(R"(material.density)");\n'
+              '#include "case.hpp"\n')
+        write("studies/config/i.cpp", 'const char* k = "mesh.chordwise_panels";\n')
         found = "\n".join(check(tmp))
         expected = ["a.hpp:1: includes parametrization/geometry/b.hpp (a higher layer)",
                     "include each other", "the optimiser reaches the solvers",
                     "BEM and FEM meet only", "the configuration links no solver",
-                    "f.cpp:1: kSolverRps outside solver/bem", f"g.cpp: {MAX_LINES + 1} lines"]
+                    "f.cpp:1: kSolverRps outside solver/bem", f"g.cpp: {MAX_LINES + 1} lines",
+                    'h.cpp:4: the case-file key "mesh.chordwise_panels"',
+                    'h.cpp:6: the case-file key "geometry.propeller."',
+                    'h.cpp:6: the case-file key "material.density"']
+        # Comments, #include lines, a '"' character, digit separators and studies/ are not findings.
+        unexpected = ["h.cpp:1:", "h.cpp:2:", "h.cpp:3:", "h.cpp:5:", "h.cpp:7:", "i.cpp"]
         missed = [e for e in expected if e not in found]
         for e in missed:
             print(f"self-test: the check missed: {e}")
-        return 1 if missed else 0
+        wrong = [u for u in unexpected if u in found]
+        for u in wrong:
+            print(f"self-test: the check wrongly reported: {u}")
+        return 1 if missed or wrong else 0
     finally:
         shutil.rmtree(tmp)
 
