@@ -64,7 +64,8 @@ struct PropellerDesignSetup {
   double ks_rho = 50.0;         ///< KS aggregation parameter
   double stress_reference = 1e6;  ///< sigma_ref [Pa] of g = sigma / sigma_ref
   ForceHarmonicSetup force;
-  /// Throws hf::InputError (key "optimize.variables[i]...") for an invalid variable.
+  /// Throws hf::InputError for an invalid variable (key "variables[i].name", ".lower" or ".index")
+  /// or value (key "rpm", "modes", "ks_rho" or "stress_reference").
   void Validate() const;
 };
 
@@ -89,7 +90,8 @@ struct FrequencyWindowSetup {
   std::vector<int> tracked_modes = {1};          ///< 1-based mode numbers at the start
   /// Sorted unique excitation orders e (multiples of n).
   std::vector<int> Orders() const;
-  /// Throws hf::InputError (key "optimize.frequencies.*") for bad values.
+  /// Throws hf::InputError for bad values, keyed by the field ("shaft_orders", "blade_orders",
+  /// "margin", "rpm_min", "rpm_max", "tracked_modes").
   void Validate() const;
 };
 

@@ -39,7 +39,8 @@ struct FrequencyWindow {
 };
 
 /// Windows for the tracked modes of the start (frequencies_hz of the start, ascending). Throws
-/// hf::InputError naming the mode and both orders when their margin bands overlap (no window).
+/// hf::InputError naming the mode and both orders when their margin bands overlap (no window, key
+/// "margin"), or a tracked mode beyond the computed ones (key "tracked_modes").
 std::vector<FrequencyWindow> ChooseWindows(const FrequencyWindowSetup& s, const Eigen::VectorXd& frequencies_hz);
 
 /// Worst separation of one mode from the excitations over the rpm range: min over orders e and

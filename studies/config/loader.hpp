@@ -92,7 +92,7 @@ class Loader {
   void CheckOptimizeNeeds(const RunConfig& cfg) const;
   void CheckForceHarmonicSteps(const RunConfig& cfg) const;
 
-  // --- geometry and mesh (build_geometry.cpp, build_mesh.cpp) -----------------------------------
+  // --- geometry and mesh (build_geometry.cpp) --------------------------------------------------
   void ReadGeometryAndMesh(RunConfig& cfg);
   Tables ReadTables();
   Tables ReadInlineTables() const;

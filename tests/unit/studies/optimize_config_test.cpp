@@ -325,7 +325,7 @@ TEST(OptimizeConfigErrors, OutOfRangeValuesGiveTheRange) {
 }
 
 TEST(OptimizeConfigErrors, NonIntegerModeNumber) {
-  // Mode numbers are whole numbers (the schema type is a list of numbers; BuildOptimize checks).
+  // Mode numbers are whole numbers (the schema type is a list of whole numbers; the walk over the schema checks).
   const std::string text = Replace(StudyCase(), "modes: [1, 2, 3]", "modes: [1, 2.5, 3]");
   ExpectError(ErrorOf(text), LineOf(text, "2.5"), ColumnOf(text, "2.5"), "optimize.frequencies.modes[1]",
               {"expected a whole number, got 2.5"});
