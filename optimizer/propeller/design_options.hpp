@@ -9,6 +9,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "parametrization/core/enum_table.hpp"
@@ -38,6 +39,30 @@ struct PropellerVariable {
   double lower = -1.0, upper = 1.0;
   double initial() const { return youngs_modulus ? 1.0 : blade.initial(); }
 };
+
+/// A blade variable (quantity, station index or -1, mode) with bounds.
+inline PropellerVariable BladeDesignVariable(std::string name, BladeQuantity quantity, int index,
+                                             BladeVariable::Mode mode, double lower, double upper) {
+  PropellerVariable v;
+  v.name = std::move(name);
+  v.blade.name = v.name;
+  v.blade.quantity = quantity;
+  v.blade.index = index;
+  v.blade.mode = mode;
+  v.blade.lower = v.lower = lower;
+  v.blade.upper = v.upper = upper;
+  return v;
+}
+
+/// A scale factor on Young's modulus with bounds (start 1).
+inline PropellerVariable YoungsModulusVariable(std::string name, double lower, double upper) {
+  PropellerVariable v;
+  v.name = std::move(name);
+  v.youngs_modulus = true;
+  v.lower = lower;
+  v.upper = upper;
+  return v;
+}
 
 /// Force harmonic of the unsteady BEM used as a functional.
 struct ForceHarmonicSetup {

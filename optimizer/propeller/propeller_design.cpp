@@ -60,28 +60,6 @@ void PropellerDesignSetup::Validate() const {
   HF_INPUT_CHECK(stress_reference > 0, "stress_reference", "the stress reference must be positive");
 }
 
-PropellerVariable BladeDesignVariable(std::string name, BladeQuantity quantity, int index, BladeVariable::Mode mode,
-                                      double lower, double upper) {
-  PropellerVariable v;
-  v.name = std::move(name);
-  v.blade.name = v.name;
-  v.blade.quantity = quantity;
-  v.blade.index = index;
-  v.blade.mode = mode;
-  v.blade.lower = v.lower = lower;
-  v.blade.upper = v.upper = upper;
-  return v;
-}
-
-PropellerVariable YoungsModulusVariable(std::string name, double lower, double upper) {
-  PropellerVariable v;
-  v.name = std::move(name);
-  v.youngs_modulus = true;
-  v.lower = lower;
-  v.upper = upper;
-  return v;
-}
-
 PropellerParams DesignParams(const PropellerDesignSetup& setup, const Eigen::VectorXd& x, double* youngs_modulus) {
   HF_VERIFY(x.size() == static_cast<Eigen::Index>(setup.variables.size()),
             "design vector has " << x.size() << " entries, expected " << setup.variables.size());

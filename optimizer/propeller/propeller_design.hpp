@@ -44,10 +44,6 @@ namespace hf {
 
 
 
-/// A blade variable (quantity, station index or -1, mode) with bounds; and a scale of E.
-PropellerVariable BladeDesignVariable(std::string name, BladeQuantity quantity, int index, BladeVariable::Mode mode,
-                                      double lower, double upper);
-PropellerVariable YoungsModulusVariable(std::string name, double lower, double upper);
 
 
 /// Wall time of each stage of one evaluation [s].

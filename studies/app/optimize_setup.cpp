@@ -1,25 +1,14 @@
 #include "studies/app/optimize_setup.hpp"
 
-#include "parametrization/geometry/blade_variable.hpp"
 
 namespace hf {
 
 PropellerProblemSetup MakeProblemSetup(const RunConfig& c) {
-  PropellerProblemSetup s = c.optimize.problem;  // optimize.*: functionals, constraints, windows, gradient
+  // optimize.*: design variables, functionals, constraints, windows, gradient (checked by the loader).
+  PropellerProblemSetup s = c.optimize.problem;
   PropellerDesignSetup& d = s.design;
   d.baseline = *c.propeller;
   d.mesh = c.mesh;
-  for (std::size_t i = 0; i < c.optimize.variables.size(); ++i) {
-    // The loader has checked the names, modes and bounds against the blade.
-    const OptimizeVariableConfig& v = c.optimize.variables[i];
-    if (v.quantity == "youngs_modulus") {
-      d.variables.push_back(YoungsModulusVariable(v.name, v.lower, v.upper));
-    } else {
-      const BladeVariable::Mode mode = *FromName<BladeVariable::Mode>(v.mode);
-      d.variables.push_back(BladeDesignVariable(
-          v.name, ParseBladeQuantity(v.quantity, "optimize.variables[" + std::to_string(i) + "].quantity"), v.index, mode, v.lower, v.upper));
-    }
-  }
   d.youngs_modulus = c.material.youngs_modulus;
   d.poisson_ratio = c.material.poisson_ratio;
   d.density = c.material.density;

@@ -20,33 +20,40 @@ void Loader::CheckOptimize(RunConfig& cfg) const {
     os << "the operating range [" << lo << ", " << hi << "] rev/min must contain flow.rpm = " << rpm;
     throw FailKey(Has("optimize.frequencies.rpm_min") ? "optimize.frequencies.rpm_min" : "optimize.frequencies.rpm_max", os.str());
   }
-  o.variables = BuildVariables(cfg);
+  o.problem.design.variables = BuildVariables(cfg);
   const bool needs_force = o.problem.objective == DesignFunctional::kForceHarmonic || o.problem.force_max_ratio > 0;
   if (cfg.analysis == "optimize") {
-    if (o.variables.empty()) throw Missing("optimize.variables");
+    if (o.problem.design.variables.empty()) throw Missing("optimize.variables");
     if (needs_force && !o.problem.design.force.enabled)
       throw FailKey("optimize.force_harmonic.enabled",
                     "the force-harmonic functional needs optimize.force_harmonic.enabled: true (and flow.wake_file)");
   }
 }
 
-/// optimize.variables, each checked against the blade (CheckVariableAgainstBlade).
-std::vector<OptimizeVariableConfig> Loader::BuildVariables(const RunConfig& cfg) const {
-  std::vector<OptimizeVariableConfig> out;
+/// optimize.variables, each checked against the blade (CheckVariableAgainstBlade). Phase 1 has
+/// checked every field's form (CheckVariableField).
+std::vector<PropellerVariable> Loader::BuildVariables(const RunConfig& cfg) const {
+  std::vector<PropellerVariable> out;
   if (!Has("optimize.variables")) return out;
   const YAML::Node& list = values_.at("optimize.variables");
   for (std::size_t i = 0; i < list.size(); ++i) {
     const YAML::Node item = list[i];
-    OptimizeVariableConfig v;
-    v.name = item["name"].Scalar();
-    v.quantity = item["quantity"].Scalar();
-    v.index = item["index"] ? static_cast<int>(*ParseIntText(item["index"].Scalar())) : -1;
-    v.mode = item["mode"] ? item["mode"].Scalar()
-                          : ToName(v.quantity == "youngs_modulus" ? BladeVariable::Mode::kScale : BladeVariable::Mode::kOffset);
-    v.lower = *ParseDoubleText(item["lower"].Scalar());
-    v.upper = *ParseDoubleText(item["upper"].Scalar());
-    CheckVariableAgainstBlade(v, item, "optimize.variables[" + std::to_string(i) + "]", cfg);
-    out.push_back(v);
+    const std::string at = "optimize.variables[" + std::to_string(i) + "]";
+    const std::string name = item["name"].Scalar();
+    const double lower = *ParseDoubleText(item["lower"].Scalar()), upper = *ParseDoubleText(item["upper"].Scalar());
+    PropellerVariable v;
+    if (item["quantity"].Scalar() == "youngs_modulus") {
+      if (item["mode"] && *FromName<BladeVariable::Mode>(item["mode"].Scalar()) != BladeVariable::Mode::kScale)
+        throw Fail(item["mode"], at + ".mode", "youngs_modulus is a scale factor on E: use mode: scale");
+      v = YoungsModulusVariable(name, lower, upper);
+    } else {
+      const int index = item["index"] ? static_cast<int>(*ParseIntText(item["index"].Scalar())) : -1;
+      const BladeVariable::Mode mode =
+          item["mode"] ? *FromName<BladeVariable::Mode>(item["mode"].Scalar()) : BladeVariable::Mode::kOffset;
+      v = BladeDesignVariable(name, *FromName<BladeQuantity>(item["quantity"].Scalar()), index, mode, lower, upper);
+    }
+    CheckVariableAgainstBlade(v, item, at, cfg);
+    out.push_back(std::move(v));
   }
   return out;
 }

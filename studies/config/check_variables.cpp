@@ -85,26 +85,16 @@ void Loader::CheckVariableField(const std::string& name, const YAML::Node& v, co
 /// The checks of a design variable that need the blade: the start value (1 for scale, 0 for
 /// offset and linear) inside the bounds, the station index among the distribution's stations,
 /// Young's modulus only as a scale factor with a positive lower bound.
-void Loader::CheckVariableAgainstBlade(const OptimizeVariableConfig& v, const YAML::Node& item, const std::string& at,
+void Loader::CheckVariableAgainstBlade(const PropellerVariable& v, const YAML::Node& item, const std::string& at,
                                        const RunConfig& cfg) const {
-  const bool e = v.quantity == "youngs_modulus";
-  if (e && v.mode != "scale")
-    throw Fail(item["mode"] ? item["mode"] : item, at + ".mode", "youngs_modulus is a scale factor on E: use mode: scale");
   CheckVariableLimits(v, item, at, cfg);
   // The parametrization's checks (blade_variable.hpp), reported at this entry's node.
   try {
-    if (e) {
+    if (v.youngs_modulus) {
       CheckVariableBounds(v.name, v.lower, v.upper, true, at);
       if (!(v.lower > 0)) throw InputError(at + ".lower", "the scale of Young's modulus must stay above 0");
     } else if (cfg.propeller) {
-      BladeVariable b;
-      b.name = v.name;
-      b.quantity = ParseBladeQuantity(v.quantity, at + ".quantity");
-      b.index = v.index;
-      b.mode = *FromName<BladeVariable::Mode>(v.mode);
-      b.lower = v.lower;
-      b.upper = v.upper;
-      CheckBladeVariable(b, *cfg.propeller, at);
+      CheckBladeVariable(v.blade, *cfg.propeller, at);
     }
   } catch (const InputError& err) {
     const std::string field = LastComponent(err.key());
@@ -116,7 +106,7 @@ void Loader::CheckVariableAgainstBlade(const OptimizeVariableConfig& v, const YA
 /// or the tip value of mode linear) no wider than that range (an offset of rake_over_D in [-1, 1]
 /// lies in [-2, 2]); a scale factor of a blade quantity in [0, kMaxBladeScale]; a scale of Young's
 /// modulus that keeps E in the range of material.youngs_modulus.
-void Loader::CheckVariableLimits(const OptimizeVariableConfig& v, const YAML::Node& item, const std::string& at,
+void Loader::CheckVariableLimits(const PropellerVariable& v, const YAML::Node& item, const std::string& at,
                                  const RunConfig& cfg) const {
   // Assumption: a design study scales a blade quantity by less than 10 (the shipped studies use
   // 0.7-1.6); a larger factor leaves every range the schema allows for that quantity.
@@ -124,9 +114,9 @@ void Loader::CheckVariableLimits(const OptimizeVariableConfig& v, const YAML::No
   static const std::map<std::string, std::string> key_of = {
       {"chord", "chord_over_D"}, {"pitch", "pitch_over_D"},   {"skew", "skew_deg"},
       {"rake", "rake_over_D"},   {"camber", "camber_over_c"}, {"thickness", "thickness"}};
-  const bool e = v.quantity == "youngs_modulus";
+  const bool e = v.youngs_modulus;
   const std::string path =
-      e ? std::string("material.youngs_modulus") : std::string(kDistributions) + "." + key_of.at(v.quantity);
+      e ? std::string("material.youngs_modulus") : std::string(kDistributions) + "." + key_of.at(ToName(v.blade.quantity));
   const KeySpec& spec = *FindKey(path);
   HF_VERIFY(spec.min && spec.max, "no finite range for " << spec.path);
   double lo = 0.0, hi = 0.0;
@@ -136,7 +126,7 @@ void Loader::CheckVariableLimits(const OptimizeVariableConfig& v, const YAML::No
     hi = spec.max->value / cfg.material.youngs_modulus;
     why = "E = " + FormatNumber(cfg.material.youngs_modulus) + " Pa times the scale must stay in " +
           spec.RangeText() + " Pa (material.youngs_modulus)";
-  } else if (v.mode == "scale") {
+  } else if (v.blade.mode == BladeVariable::Mode::kScale) {
     lo = 0.0;
     hi = kMaxBladeScale;
     why = "a scale factor of a blade quantity lies in [0, " + FormatNumber(kMaxBladeScale) + "]";

@@ -79,9 +79,9 @@ class Loader {
   void CheckVariables(const YAML::Node& list, const std::string& path) const;
   void CheckVariableField(const std::string& name, const YAML::Node& v, const std::string& key) const;
   void CheckVariableEntry(const YAML::Node& list, std::size_t i, const std::string& at) const;
-  void CheckVariableAgainstBlade(const OptimizeVariableConfig& v, const YAML::Node& item, const std::string& at,
+  void CheckVariableAgainstBlade(const PropellerVariable& v, const YAML::Node& item, const std::string& at,
                                  const RunConfig& cfg) const;
-  void CheckVariableLimits(const OptimizeVariableConfig& v, const YAML::Node& item, const std::string& at,
+  void CheckVariableLimits(const PropellerVariable& v, const YAML::Node& item, const std::string& at,
                            const RunConfig& cfg) const;
 
   // --- case and cross-checks (build_case.cpp) ---------------------------------------------------
@@ -105,7 +105,7 @@ class Loader {
   void ReadWake(FlowConfig& flow) const;
   void ReadReferenceCsv(OutputConfig& output) const;
   void CheckOptimize(RunConfig& cfg) const;
-  std::vector<OptimizeVariableConfig> BuildVariables(const RunConfig& cfg) const;
+  std::vector<PropellerVariable> BuildVariables(const RunConfig& cfg) const;
   /// The file named by the value of `key`, relative to the folder of the case file.
   std::filesystem::path RelativeToCase(const std::string& key) const;
 

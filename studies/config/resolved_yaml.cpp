@@ -20,17 +20,17 @@ bool LeftOut(const KeySpec& k, const RunConfig& cfg, bool has_key) {
   if (k.path == "output.reference_csv" && cfg.output.reference_csv.empty()) return true;  // optional
   if (k.path == "flow.wake_file" && cfg.flow.wake_file.empty()) return true;        // optional: uniform inflow
   if (k.path == "optimize.compare_driver" && cfg.optimize.compare_driver.empty()) return true;  // optional
-  return k.path == "optimize.variables" && cfg.optimize.variables.empty();
+  return k.path == "optimize.variables" && cfg.optimize.problem.design.variables.empty();
 }
 
-YAML::Node VariablesNode(const std::vector<OptimizeVariableConfig>& variables) {
+YAML::Node VariablesNode(const std::vector<PropellerVariable>& variables) {
   YAML::Node value(YAML::NodeType::Sequence);
-  for (const OptimizeVariableConfig& v : variables) {
+  for (const PropellerVariable& v : variables) {
     YAML::Node item(YAML::NodeType::Map);
     item["name"] = v.name;
-    item["quantity"] = v.quantity;
-    item["index"] = std::to_string(v.index);
-    item["mode"] = v.mode;
+    item["quantity"] = v.youngs_modulus ? std::string("youngs_modulus") : ToName(v.blade.quantity);
+    item["index"] = std::to_string(v.youngs_modulus ? -1 : v.blade.index);
+    item["mode"] = ToName(v.youngs_modulus ? BladeVariable::Mode::kScale : v.blade.mode);
     item["lower"] = FormatNumber(v.lower);
     item["upper"] = FormatNumber(v.upper);
     item.SetStyle(YAML::EmitterStyle::Flow);
@@ -43,7 +43,7 @@ YAML::Node VariablesNode(const std::vector<OptimizeVariableConfig>& variables) {
 
 /// The value of key `k` in the resolved file.
 YAML::Node Loader::ResolvedValue(const KeySpec& k, const RunConfig& cfg) const {
-  if (k.path == "optimize.variables") return VariablesNode(cfg.optimize.variables);
+  if (k.path == "optimize.variables") return VariablesNode(cfg.optimize.problem.design.variables);
   if (k.path == "flow.wake_file") return YAML::Node(cfg.flow.wake_file.string());  // absolute, as reference_csv
   // Absolute: the resolved file runs from anywhere.
   if (k.path == "output.reference_csv") return YAML::Node(cfg.output.reference_csv.string());

@@ -96,29 +96,19 @@ struct OutputConfig {
   int vtu_every = 10;  ///< unsteady.vtu_every: panels VTU every n steps of the last revolution (0: none)
 };
 
-/// One design variable of an optimisation (keys optimize.variables[i].*).
-struct OptimizeVariableConfig {
-  std::string name;
-  std::string quantity = "thickness";  ///< chord, pitch, skew, rake, camber, thickness, youngs_modulus
-  int index = -1;                      ///< control value (station) index, -1 = all stations
-  std::string mode = "scale";          ///< offset (start 0), scale (start 1) or linear (start 0); youngs_modulus: scale
-  double lower = 0.9, upper = 1.1;
-};
-
 /// Design optimisation (keys optimize.*): the optimiser's own set-up structs. Where the case file's
 /// default differs from the library's, the constructor sets it (and the schema prints it).
 struct OptimizeConfig {
   std::string driver = "nlopt:LD_SLSQP";
   std::string compare_driver;  ///< second driver from the same start ("" = none)
   /// Objective, constraints (kt, *_max_ratio), frequency windows (orders, margin, tracked modes,
-  /// rpm range: 0 = flow.rpm), gradient, and in `design` the stress measure, ks_rho and the force
-  /// harmonic. MakeProblemSetup (studies/app/optimize_setup.hpp) adds the blade, mesh, material,
+  /// rpm range: 0 = flow.rpm), gradient, and in `design` the variables (optimize.variables), the
+  /// stress measure, ks_rho and the force harmonic. MakeProblemSetup (studies/app/optimize_setup.hpp) adds the blade, mesh, material,
   /// operating point and solver options of the case.
   PropellerProblemSetup problem;
   /// Stopping rules and tolerances (max_iterations follows max_evaluations; constraint_tolerance
   /// is also the problem's constraint_guard).
   DriverOptions driver_options;
-  std::vector<OptimizeVariableConfig> variables;
 
   OptimizeConfig() {
     problem.kt.mode = ThrustConstraint::Mode::kBand;

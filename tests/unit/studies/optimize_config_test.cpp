@@ -77,17 +77,18 @@ TEST(OptimizeConfig, TheShippedStudyLoadsWithItsValues) {
   EXPECT_DOUBLE_EQ(o.problem.design.ks_rho, 50.0);
   EXPECT_TRUE(o.problem.gradient.central);
   EXPECT_DOUBLE_EQ(o.problem.gradient.step, 1e-3);
-  ASSERT_EQ(o.variables.size(), 3u);
-  EXPECT_EQ(o.variables[0].name, "thickness");
-  EXPECT_EQ(o.variables[0].index, -1);  // default: all stations
-  EXPECT_EQ(o.variables[1].name, "thickness_root");
-  EXPECT_EQ(o.variables[1].index, 0);
-  EXPECT_EQ(o.variables[1].mode, "scale");
-  EXPECT_DOUBLE_EQ(o.variables[1].lower, 0.7);
-  EXPECT_DOUBLE_EQ(o.variables[1].upper, 1.6);
-  EXPECT_EQ(o.variables[2].quantity, "pitch");
-  EXPECT_EQ(o.variables[2].mode, "offset");
-  EXPECT_DOUBLE_EQ(o.variables[2].lower, -0.05);
+  const std::vector<PropellerVariable>& v = o.problem.design.variables;
+  ASSERT_EQ(v.size(), 3u);
+  EXPECT_EQ(v[0].name, "thickness");
+  EXPECT_EQ(v[0].blade.index, -1);  // default: all stations
+  EXPECT_EQ(v[1].name, "thickness_root");
+  EXPECT_EQ(v[1].blade.index, 0);
+  EXPECT_EQ(v[1].blade.mode, BladeVariable::Mode::kScale);
+  EXPECT_DOUBLE_EQ(v[1].lower, 0.7);
+  EXPECT_DOUBLE_EQ(v[1].upper, 1.6);
+  EXPECT_EQ(v[2].blade.quantity, BladeQuantity::kPitch);
+  EXPECT_EQ(v[2].blade.mode, BladeVariable::Mode::kOffset);
+  EXPECT_DOUBLE_EQ(v[2].lower, -0.05);
 }
 
 TEST(OptimizeConfig, ModeDefaultsAndTheLinearMode) {
@@ -98,11 +99,12 @@ TEST(OptimizeConfig, ModeDefaultsAndTheLinearMode) {
                                    "    - {name: skew, quantity: skew, mode: linear, lower: -10, upper: 20}\n"
                                    "    - {name: E, quantity: youngs_modulus, lower: 0.5, upper: 2}");
   const RunConfig c = LoadRunConfigFromString(text, kSource);
-  ASSERT_EQ(c.optimize.variables.size(), 5u);
-  EXPECT_EQ(c.optimize.variables[2].mode, "offset");
-  EXPECT_EQ(c.optimize.variables[3].mode, "linear");
-  EXPECT_EQ(c.optimize.variables[4].mode, "scale");
-  EXPECT_EQ(c.optimize.variables[4].quantity, "youngs_modulus");
+  const std::vector<PropellerVariable>& v = c.optimize.problem.design.variables;
+  ASSERT_EQ(v.size(), 5u);
+  EXPECT_EQ(v[2].blade.mode, BladeVariable::Mode::kOffset);
+  EXPECT_EQ(v[3].blade.mode, BladeVariable::Mode::kLinear);
+  EXPECT_TRUE(v[4].youngs_modulus);  // a scale factor on E
+  EXPECT_DOUBLE_EQ(v[4].initial(), 1.0);
 }
 
 /// Every optimize.* key tied to a field has the same value in both (the schema's accessors, so a new
@@ -120,14 +122,16 @@ void ExpectSameOptimize(const RunConfig& ca, const RunConfig& cb) {
   EXPECT_GE(compared, 30);  // driver, compare_driver and the 29 of the problem and the driver options
   const OptimizeConfig& a = ca.optimize;
   const OptimizeConfig& b = cb.optimize;
-  ASSERT_EQ(a.variables.size(), b.variables.size());
-  for (std::size_t i = 0; i < a.variables.size(); ++i) {
-    EXPECT_EQ(a.variables[i].name, b.variables[i].name) << i;
-    EXPECT_EQ(a.variables[i].quantity, b.variables[i].quantity) << i;
-    EXPECT_EQ(a.variables[i].index, b.variables[i].index) << i;
-    EXPECT_EQ(a.variables[i].mode, b.variables[i].mode) << i;
-    EXPECT_EQ(a.variables[i].lower, b.variables[i].lower) << i;
-    EXPECT_EQ(a.variables[i].upper, b.variables[i].upper) << i;
+  ASSERT_EQ(a.problem.design.variables.size(), b.problem.design.variables.size());
+  for (std::size_t i = 0; i < a.problem.design.variables.size(); ++i) {
+    const PropellerVariable &va = a.problem.design.variables[i], &vb = b.problem.design.variables[i];
+    EXPECT_EQ(va.name, vb.name) << i;
+    EXPECT_EQ(va.youngs_modulus, vb.youngs_modulus) << i;
+    EXPECT_EQ(va.blade.quantity, vb.blade.quantity) << i;
+    EXPECT_EQ(va.blade.index, vb.blade.index) << i;
+    EXPECT_EQ(va.blade.mode, vb.blade.mode) << i;
+    EXPECT_EQ(va.lower, vb.lower) << i;
+    EXPECT_EQ(va.upper, vb.upper) << i;
   }
 }
 
@@ -147,8 +151,8 @@ TEST(OptimizeConfig, TheResolvedYamlLoadsToTheSameOptimizeSettings) {
   const std::string resolved = ResolvedYaml(a);
   const RunConfig b = LoadRunConfigFromString(resolved, "again.yaml");
   ExpectSameOptimize(a, b);
-  EXPECT_EQ(b.optimize.variables.size(), 5u);
-  EXPECT_EQ(b.optimize.variables[4].lower, 0.3333333333333333);
+  EXPECT_EQ(b.optimize.problem.design.variables.size(), 5u);
+  EXPECT_EQ(b.optimize.problem.design.variables[4].lower, 0.3333333333333333);
   EXPECT_EQ(b.optimize.problem.design.stress, StressMeasure::kMaxPrincipal);
   EXPECT_EQ(b.analysis, "optimize");
   EXPECT_EQ(b.flow.rpm, a.flow.rpm);
