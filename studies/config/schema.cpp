@@ -15,7 +15,6 @@
 namespace hf {
 namespace {
 
-
 // Physical ranges of the case keys. Every physical key has a finite range that admits any real
 // propeller, foil or test rig with a margin, and refuses values that no computation can mean
 // (diameter 1e200, E 1e300): those overflow, or make every later check meaningless. Rationale
@@ -52,14 +51,6 @@ constexpr double kMaxAdvance = 5.0;    // J [-]
 constexpr double kMaxHubLength = 5.0;  // [D]
 
 std::string Num(double v) { return FormatNumber(v); }
-
-std::string NumList(const std::vector<double>& v) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + Num(v[i]);
-  return s + "]";
-}
-
-std::string Bool(bool b) { return b ? "true" : "false"; }
 
 Bound Incl(double v) { return {v, true}; }
 Bound Excl(double v) { return {v, false}; }
@@ -315,7 +306,7 @@ std::vector<KeySpec> BuildSchema() {
       K("optimize.compare_driver", T::kEnum, "second driver run from the same start; the two results are compared (none: no second run)")
           .Def("none").Allowed({"none", "nlopt:LD_SLSQP", "nlopt:LD_MMA", "nlopt:LD_CCSAQ", "nlopt:LN_COBYLA", "nlopt:LN_BOBYQA", "ipopt"})
           .Store([](RunConfig& c, const YAML::Node& n) { c.optimize.compare_driver = n.Scalar() == "none" ? "" : n.Scalar(); },
-                 [](const RunConfig& c) { return YAML::Node(c.optimize.compare_driver); }),
+                 [](const RunConfig& c) { return YAML::Node(c.optimize.compare_driver.empty() ? "none" : c.optimize.compare_driver); }),
       K("optimize.objective", T::kEnum, "functional minimised, normalised by its start value")
           .Field(F(optimize.problem.objective)),
       K("optimize.stress", T::kEnum, "stress of the KS aggregate over the solid nodes (extrapolated from the Barlow points)")
