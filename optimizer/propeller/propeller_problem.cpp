@@ -41,22 +41,10 @@ std::vector<DesignPoint> EvaluatePoints(const PropellerDesignSetup& design, cons
 }  // namespace
 
 DesignFunctional ParseDesignFunctional(const std::string& n, const std::string& key) {
-  if (n == "mass") return DesignFunctional::kMass;
-  if (n == "ks_stress") return DesignFunctional::kKsStress;
-  if (n == "kt") return DesignFunctional::kThrust;
-  if (n == "force_harmonic") return DesignFunctional::kForceHarmonic;
-  throw InputError(key, "unknown functional '" + n + "'; allowed: mass, ks_stress, kt, force_harmonic");
+  return ParseName<DesignFunctional>(n, key, "functional");
 }
 
-std::string ToString(DesignFunctional f) {
-  switch (f) {
-    case DesignFunctional::kMass: return "mass";
-    case DesignFunctional::kKsStress: return "ks_stress";
-    case DesignFunctional::kThrust: return "kt";
-    case DesignFunctional::kForceHarmonic: return "force_harmonic";
-  }
-  return "?";
-}
+std::string ToString(DesignFunctional f) { return ToName(f); }
 
 PropellerProblem::PropellerProblem(PropellerProblemSetup setup) : setup_(std::move(setup)) {
   try {

@@ -42,8 +42,9 @@
 
 namespace hf {
 
+/// The functional named `name` (kDesignFunctionalNames); hf::InputError(key) listing the names.
 DesignFunctional ParseDesignFunctional(const std::string& name, const std::string& key);
-std::string ToString(DesignFunctional f);
+std::string ToString(DesignFunctional f);  ///< its name in kDesignFunctionalNames
 
 
 /// One evaluation as the problem saw it (for history.csv and the progress line).
