@@ -59,9 +59,9 @@ void Loader::CheckAnalysisNeeds(const RunConfig& cfg) const {
     if (!cfg.mesh.wake.enabled)
       throw FailKey("mesh.wake.enabled", "analysis '" + a + "' needs the trailing wake (mesh.wake.enabled: true)");
   }
-  if (a == "hydroelastic" && !(Double("flow.rpm") > 0))
+  if (a == "hydroelastic" && !(cfg.flow.rpm > 0))
     throw FailKey("flow.rpm", "analysis 'hydroelastic' needs the shaft speed flow.rpm > 0");
-  if (Bool("coupling.wet_modes") && (a == "modal" || a == "campbell") && cfg.geometry_kind == GeometryKind::kPropeller &&
+  if (cfg.coupling.wet_modes && (a == "modal" || a == "campbell") && cfg.geometry_kind == GeometryKind::kPropeller &&
       !cfg.mesh.wake.enabled)
     throw FailKey("mesh.wake.enabled", "wet modes of a propeller need the trailing wake (mesh.wake.enabled: true)");
 }
