@@ -3,6 +3,7 @@
 # 2007 eqs. 1, 8, 11, 13-16, 20-21, 25-26); the linearised 2-D sheet-cavity reference (4.1).
 add_library(hf_bem
   cavity_detachment.cpp
+  cavity_planform.cpp
   cavity_sides.cpp
   cavity_solver.cpp
   closed_body.cpp

@@ -66,6 +66,9 @@ struct CavityOptions {
   /// pressure distribution the discrete condition would otherwise creep forward one panel per
   /// solve by a fraction of a percent of sigma [-].
   double detachment_tolerance = 0.01;
+  /// A cavity that reaches the TE continues over the host's wake cells and closes there
+  /// (docs/theory.md 4.6); off, it stops at the TE with status not_converged.
+  bool supercavitation = true;
   bool cross_flow = true;       ///< keep the lagged cross-flow in the dynamic condition and dh/dv in the kinematic one
 };
 

@@ -5,7 +5,18 @@
 
 namespace hf {
 
-std::vector<SideGeometry> BuildSides(const CavitySurface& s, const std::vector<int>& offsets) {
+namespace {
+
+/// Unit in-plane normal to t towards the tip: the spanwise tangent v without its part along t.
+Vec3 InPlaneNormal(const Vec3& t, const Vec3& v) {
+  const Vec3 w = v - v.dot(t) * t;
+  return w.norm() > 1e-12 ? Vec3(w.normalized()) : Vec3::Zero();
+}
+
+}  // namespace
+
+std::vector<SideGeometry> BuildSides(const CavitySurface& s, const std::vector<int>& offsets, const CavityWake* wake,
+                                     int cell_base) {
   std::vector<SideGeometry> out;
   for (std::size_t m = 0; m < s.rings.size(); ++m) {
     const CavityRing& r = s.rings[m];
@@ -23,20 +34,34 @@ std::vector<SideGeometry> BuildSides(const CavitySurface& s, const std::vector<i
       for (int i = 0; i < n; ++i) {
         const int k = back ? d + i : d - 1 - i;
         g.panel.push_back(r.unknown[k]);
+        g.point.push_back(s.point[r.unknown[k]]);
         g.xc.push_back(dir * (r.centre[k] - x0));
         g.t.push_back(back ? s.chord_tangent[r.unknown[k]] : Vec3(-s.chord_tangent[r.unknown[k]]));
         const Vec3& v = s.span_tangent[r.unknown[k]];
         g.skew = std::max(g.skew, std::abs(g.t.back().dot(v)));
-        const Vec3 w = v - v.dot(g.t.back()) * g.t.back();
-        g.w.push_back(w.norm() > 1e-12 ? Vec3(w.normalized()) : Vec3::Zero());
+        g.w.push_back(InPlaneNormal(g.t.back(), v));
       }
       for (int i = 0; i <= n; ++i) g.xe.push_back(dir * (r.edge[d + dir * i] - x0));
+      g.body = n;
+      if (wake != nullptr && m < wake->cells.size()) {
+        const double te = g.xe.back();
+        const std::vector<int>& cells = wake->cells[m];
+        for (std::size_t c = 0; c < cells.size(); ++c) {
+          const int cell = cells[c];
+          g.panel.push_back(cell_base + cell);
+          g.point.push_back(wake->point[cell]);
+          g.xc.push_back(te + wake->centre[m][c]);
+          g.xe.push_back(te + wake->edge[m][c + 1]);
+          g.t.push_back(wake->tangent[cell]);
+          g.w.push_back(InPlaneNormal(wake->tangent[cell], wake->span_tangent[cell]));
+        }
+      }
       for (int a = 0; a < 3; ++a) {
         const int k = back ? d - 1 - a : d + a;
         g.up[a] = r.unknown[k];
         g.up_xi[a] = dir * (r.centre[k] - x0);
       }
-      g.total = g.xe.back();
+      g.total = g.xe[n];
       g.offset = offset;
       g.detachment = dir * (x0 - r.edge[r.le_edge]);
       g.inboard = m > 0 ? static_cast<int>(out.size()) - 2 : -1;

@@ -1,5 +1,6 @@
 #include "solver/bem/cavity_solver.hpp"
 
+#include "solver/bem/cavity_planform.hpp"
 #include "solver/bem/cavity_sides.hpp"
 
 #include <Eigen/LU>
@@ -31,32 +32,6 @@ struct SideState {
 };
 
 
-/// Result of one mixed solve for given lengths.
-struct Planform {
-  Status status;
-  CavityKuttaSolution kutta;
-  Eigen::VectorXd extra;              ///< extra source delta per unknown (0 on wetted panels) [m/s]
-  Eigen::VectorXd fraction;           ///< cavitating fraction per unknown
-  std::vector<std::vector<double>> h; ///< per side: edge thicknesses up to the end (last = h_end)
-  std::vector<std::vector<double>> xi;///< per side: the matching arclengths
-  std::vector<double> closure;        ///< per side: h_end / total
-  std::vector<std::vector<double>> vt;///< per side and cavity panel: the speed along t the dynamic condition imposes
-  int limited = 0;
-};
-
-/// Linear interpolation of h(xi) given at increasing xs; 0 outside.
-double Interpolate(const std::vector<double>& xs, const std::vector<double>& h, double x) {
-  if (xs.size() < 2 || x < xs.front() || x > xs.back()) return 0.0;
-  const std::size_t k = std::min<std::size_t>(std::upper_bound(xs.begin(), xs.end(), x) - xs.begin(), xs.size() - 1);
-  const double a = xs[k - 1], b = xs[k];
-  return b > a ? h[k - 1] + (h[k] - h[k - 1]) * (x - a) / (b - a) : h[k];
-}
-
-double Lagrange0(const double x[3], int a) {
-  const int b = (a + 1) % 3, c = (a + 2) % 3;
-  return (0 - x[b]) * (0 - x[c]) / ((x[a] - x[b]) * (x[a] - x[c]));
-}
-
 }  // namespace
 
 const Eigen::MatrixXd& CavitySolver::Columns(const std::vector<int>& unknowns, std::vector<int>* index) {
@@ -64,7 +39,19 @@ const Eigen::MatrixXd& CavitySolver::Columns(const std::vector<int>& unknowns, s
   for (int u : unknowns)
     if (!column_of_.count(u) && std::find(missing.begin(), missing.end(), u) == missing.end()) missing.push_back(u);
   if (!missing.empty()) {
-    const Eigen::MatrixXd add = host_->SourceResponse(missing);
+    // unknowns below the host's size are body panels; cell_base + c the wake cells (their
+    // responses come with the host's wake matrices, built before any cell row is asked for)
+    std::vector<int> body;
+    for (int u : missing)
+      if (u < host_->size()) body.push_back(u);
+    Eigen::MatrixXd add(host_->size(), static_cast<Eigen::Index>(missing.size()));
+    if (!body.empty()) {
+      const Eigen::MatrixXd b = host_->SourceResponse(body);
+      for (std::size_t j = 0, k = 0; j < missing.size(); ++j)
+        if (missing[j] < host_->size()) add.col(static_cast<Eigen::Index>(j)) = b.col(static_cast<Eigen::Index>(k++));
+    }
+    for (std::size_t j = 0; j < missing.size(); ++j)
+      if (missing[j] >= host_->size()) add.col(static_cast<Eigen::Index>(j)) = host_->wake_matrices()->response.col(missing[j] - host_->size());
     const Eigen::Index old = g_.cols();
     g_.conservativeResize(add.rows(), old + add.cols());
     g_.rightCols(add.cols()) = add;
@@ -93,11 +80,19 @@ Status CavitySolver::SolveAt(const std::vector<Vec3>& v_in, double v_ref, const 
       wetted_cp.size() != n_unk || static_cast<int>(wetted.velocity.size()) != n_unk)
     return fail(StatusCode::kInvalidInput, "cavity solve: inputs do not match the host's unknowns");
   if (offsets.size() != 2 * surf.rings.size()) return fail(StatusCode::kInvalidInput, "cavity solve: one detachment per side");
-  const std::vector<SideGeometry> sides = BuildSides(surf, offsets);
+  // Supercavities: the host's wake cells follow every side's TE (their influences are built on the
+  // first planform that reaches past a TE), with the inflow at the cells appended to v_in.
+  const CavityWake* wake = o.supercavitation ? host_->cavity_wake() : nullptr;
+  std::vector<Vec3> v_all = v_in;
+  if (wake != nullptr) {
+    const std::vector<Vec3> wi = host_->WakeInflow();
+    if (wake->size() == 0 || static_cast<int>(wi.size()) != wake->size()) wake = nullptr;
+    else v_all.insert(v_all.end(), wi.begin(), wi.end());
+  }
+  const std::vector<SideGeometry> sides = BuildSides(surf, offsets, wake, n_unk);
   const int ns = static_cast<int>(sides.size());
   for (const SideGeometry& g : sides)
     if (g.panel.size() < 3) return fail(StatusCode::kInvalidInput, "cavity solve: fewer than 3 panels on a side");
-  const Eigen::MatrixXd& c_wake = host_->wake_response();
 
   // First planform: first_length_factor x the run of panels from the detachment where the wetted
   // -C_p >= sigma - margin (a closed cavity reaches well beyond the wetted low-pressure region).
@@ -110,7 +105,7 @@ Status CavitySolver::SolveAt(const std::vector<Vec3>& v_in, double v_ref, const 
     // panel apart; with them the DTMB 4119 iteration diverged (docs/theory.md 4.3).
     st[s].allowed = (g.side == Side::kBack ? o.back : o.face) && g.skew <= kMaxGridSkew;
     if (!st[s].allowed) continue;
-    const int n = static_cast<int>(g.panel.size());
+    const int n = g.body;
     if (o.initial_length > 0) {
       st[s].active = true;
       st[s].l = std::clamp(o.initial_length * g.total, g.xe[1], g.xe[n] * (1 - 1e-9));
@@ -130,155 +125,29 @@ Status CavitySolver::SolveAt(const std::vector<Vec3>& v_in, double v_ref, const 
   }
 
   std::vector<Vec3> q_lag = wetted.velocity;
-  auto solve_discrete = [&](const std::vector<double>& length, Planform* p) {
-    *p = Planform{};
-    p->h.assign(ns, {});
-    p->xi.assign(ns, {});
-    p->closure.assign(ns, 0.0);
-    p->vt.assign(ns, {});
-    std::vector<int> row_side, row_unknown;
-    std::vector<double> row_psi, row_fraction;
-    // Rows: the cavity panels of every active side, with the dynamic-condition potential psi.
+  std::vector<SideLag> lag(ns);
+  PlanformInput input;
+  input.host = host_;
+  input.sides = &sides;
+  input.options = &o;
+  input.v_in = &v_all;
+  input.v_ref = v_ref;
+  input.phi_explicit = &phi_explicit;
+  input.sigma_wet = &sigma_wet;
+  input.wake = nullptr;
+  input.columns = [this](const std::vector<int>& u, std::vector<int>* index) -> const Eigen::MatrixXd& {
+    return Columns(u, index);
+  };
+  auto solve_discrete = [&](const std::vector<double>& l, Planform* p) {
+    if (input.wake == nullptr && wake != nullptr)
+      for (int s = 0; s < ns; ++s)
+        if (st[s].active && l[s] > sides[s].total * (1 + 1e-9)) input.wake = host_->wake_matrices();
     for (int s = 0; s < ns; ++s) {
-      if (!st[s].active) continue;
-      const SideGeometry& g = sides[s];
-      int e;
-      double f;
-      EndPanel(g, length[s], &e, &f);
-      const int last = f > 0 ? e : e - 1;
-      std::vector<double> gs(static_cast<std::size_t>(std::max(last, 1) + 1));
-      for (int i = 0; i <= std::max(last, 1); ++i) {
-        const int u = g.panel[i];
-        const double qc2 = o.sigma * v_ref * v_ref + v_in[u].squaredNorm();
-        double qw = o.cross_flow ? q_lag[u].dot(g.w[i]) : 0.0;  // lagged cross-flow normal to t
-        if (qw * qw >= qc2) {
-          qw *= 0.5;
-          ++p->limited;
-          if (qw * qw >= qc2) qw = 0;
-        }
-        p->vt[s].push_back(std::sqrt(qc2 - qw * qw));
-        gs[i] = -v_in[u].dot(g.t[i]) + p->vt[s].back();
-      }
-      const double g0 = gs[0] - (gs[1] - gs[0]) * g.xc[0] / (g.xc[1] - g.xc[0]);
-      double psi = 0.5 * (g0 + gs[0]) * g.xc[0];
-      for (int i = 0; i <= last; ++i) {
-        if (i > 0) psi += 0.5 * (gs[i - 1] + gs[i]) * (g.xc[i] - g.xc[i - 1]);
-        row_side.push_back(s);
-        row_psi.push_back(psi);
-        row_unknown.push_back(g.panel[i]);
-        row_fraction.push_back(i < e ? 1.0 : f);
-      }
+      lag[s].active = st[s].active;
+      lag[s].h = st[s].h;
+      lag[s].hxi = st[s].hxi;
     }
-    const int k = static_cast<int>(row_unknown.size());
-    p->extra = Eigen::VectorXd::Zero(n_unk);
-    p->fraction = Eigen::VectorXd::Zero(n_unk);
-    if (k == 0) {
-      p->kutta = host_->SolveKutta(phi_explicit, c_wake);
-      p->status = p->kutta.status;
-      return;
-    }
-    std::vector<int> col;
-    const Eigen::MatrixXd& g_all = Columns(row_unknown, &col);
-    Eigen::MatrixXd gc(n_unk, k);
-    for (int j = 0; j < k; ++j) gc.col(j) = g_all.col(col[j]);
-    Eigen::MatrixXd m(k, k);
-    Eigen::VectorXd b0(k);
-    Eigen::MatrixXd b1(k, c_wake.cols());
-    for (int r = 0; r < k; ++r) {
-      const SideGeometry& g = sides[row_side[r]];
-      const int u = row_unknown[r];
-      const double f = row_fraction[r];
-      Eigen::RowVectorXd gm = gc.row(u);
-      double pm = phi_explicit[u] - row_psi[r];
-      Eigen::RowVectorXd cm = c_wake.row(u);
-      for (int a = 0; a < 3; ++a) {
-        const double w = Lagrange0(g.up_xi, a);
-        gm -= w * gc.row(g.up[a]);
-        pm -= w * phi_explicit[g.up[a]];
-        cm -= w * c_wake.row(g.up[a]);
-      }
-      m.row(r) = f * gm;
-      b0[r] = f * pm;
-      b1.row(r) = f * cm;
-    }
-    Eigen::PartialPivLU<Eigen::MatrixXd> lu(m);
-    const Eigen::VectorXd x0 = lu.solve(b0);
-    const Eigen::MatrixXd x1 = lu.solve(b1);
-    if (!x0.allFinite() || !x1.allFinite()) {
-      p->status = Status::Make(StatusCode::kSingular, "cavity system is singular");
-      return;
-    }
-    const Eigen::VectorXd phi0 = phi_explicit - gc * x0;
-    const Eigen::MatrixXd c_t = c_wake - gc * x1;
-    p->kutta = host_->SolveKutta(phi0, c_t);
-    if (!p->kutta.status.ok() && p->kutta.status.code != StatusCode::kNotConverged) {
-      p->status = p->kutta.status;
-      return;
-    }
-    const Eigen::VectorXd delta = x0 + x1 * p->kutta.delta_phi;
-    for (int r = 0; r < k; ++r) {
-      p->extra[row_unknown[r]] = delta[r];
-      p->fraction[row_unknown[r]] = row_fraction[r];
-    }
-    // Kinematic condition, marched side by side (root to tip, so dh/dv sees the current inboard h).
-    for (int s = 0; s < ns; ++s) {
-      if (!st[s].active) continue;
-      const SideGeometry& g = sides[s];
-      int e;
-      double f;
-      EndPanel(g, length[s], &e, &f);
-      std::vector<double>& h = p->h[s];
-      std::vector<double>& xi = p->xi[s];
-      h.assign(1, 0.0);
-      xi.assign(1, 0.0);
-      for (int i = 0; i <= e; ++i) {
-        const double frac = i < e ? 1.0 : f;
-        if (frac <= 0) break;
-        const int u = g.panel[i];
-        const Vec3& q = p->kutta.velocity[u];
-        // V_t is the speed along t that the dynamic condition imposes, not the difference of the
-        // solved potential: that one is a three-point stencil reaching across the detachment and
-        // the cavity end, and with it the closure weighted the end panels wrongly and the 2-D
-        // lengths drifted with the grid (docs/theory.md 4.2).
-        const double vt = p->vt[s][std::min<std::size_t>(i, p->vt[s].size() - 1)];
-        if (!(vt > 1e-6 * v_ref)) {
-          std::ostringstream os;
-          os << "no cavity speed along the chordwise line on strip " << g.ring << " ("
-             << (g.side == Side::kBack ? "back" : "face") << ", panel " << i << "): the cross-flow takes all of it";
-          p->status = Status::Make(StatusCode::kNumericalError, os.str());
-          return;
-        }
-        // Cross term q_w dh/dw, upwind: the strip the cross-flow comes from (inboard for q_w > 0,
-        // outboard for q_w < 0; its lagged h at this xi, 0 where it is wetted), implicit in h:
-        // vt h' + kappa (h - h_up) = delta, kappa = |q_w| / dw.
-        double kappa = 0, h_up = 0;
-        const double qw = o.cross_flow ? q.dot(g.w[i]) : 0.0;
-        const int up = qw > 0 ? g.inboard : (g.outboard >= 0 ? g.outboard : -1);
-        if (qw != 0 && up >= 0 && i < static_cast<int>(sides[up].panel.size())) {
-          const double dw = std::abs((surf.point[u] - surf.point[sides[up].panel[i]]).dot(g.w[i]));
-          if (dw > 1e-9 * g.total) {
-            kappa = std::abs(qw) / dw;
-            h_up = st[up].active ? Interpolate(st[up].hxi, st[up].h, g.xc[i]) : 0.0;
-          }
-        }
-        const double dx = frac * (g.xe[i + 1] - g.xe[i]);
-        double source = p->extra[u];
-        if (o.closure_singularity && frac == 1.0 && i == e - 1 && f == 0.0 && i >= 2) {
-          // The last panel of a planform ending on its edge l: the source behaves like
-          // b + a / sqrt(l - xi) there (the closure singularity of the linear theory); a, b through
-          // the control-point values of the last two panels, and the panel carries its mean
-          // b + 2 a / sqrt(dx) instead of its control-point value.
-          const double l = g.xe[i + 1], d1 = l - g.xc[i], d2 = l - g.xc[i - 1];
-          const double s1 = p->extra[u], s2 = p->extra[g.panel[i - 1]];
-          const double a = (s1 - s2) / (1 / std::sqrt(d1) - 1 / std::sqrt(d2));
-          source = s1 - a / std::sqrt(d1) + 2 * a / std::sqrt(dx);
-        }
-        h.push_back((h.back() + dx * (source + kappa * h_up) / vt) / (1 + dx * kappa / vt));
-        xi.push_back(xi.back() + dx);
-      }
-      p->closure[s] = h.back() / g.total;
-    }
-    p->status = p->kutta.status;
+    SolvePlanform(input, lag, q_lag, l, p);
   };
 
   // A planform is a cell: e full panels and the fraction w of panel e on every side. Its flow is
@@ -415,13 +284,17 @@ Status CavitySolver::SolveAt(const std::vector<Vec3>& v_in, double v_ref, const 
       x.have_prev = true;
       const double cap = o.max_step * g.total;
       target = std::clamp(target, l_now - cap, l_now + cap);
-      if (target >= g.xe[n]) {
-        if (end[s] >= n - 1 && xw > 1) {
-          x.reaches_te = true;  // the cavity wants to pass the TE: stopped there
+      // One supercavity per strip: a side may pass the TE only while the other side of its strip
+      // ends on the body (both walls over the same cells would need two sources per cell).
+      const int other = s ^ 1;
+      const int stop = st[other].active && end[other] >= sides[other].body ? g.body : n;
+      if (target >= g.xe[stop]) {
+        if (end[s] >= stop - 1 && xw > 1) {
+          x.reaches_te = true;  // the cavity wants to pass the TE (or the last wake cell): stopped there
           w[s] = 1.0;
           continue;
         }
-        target = g.xe[n] * (1 - 1e-9);
+        target = g.xe[stop] * (1 - 1e-9);
       }
       if (target <= g.xe[1]) {
         if (end[s] <= 1) {
@@ -493,8 +366,13 @@ Status CavitySolver::SolveAt(const std::vector<Vec3>& v_in, double v_ref, const 
   res.kutta_residual = cur.kutta.residual;
   res.cross_flow_limited = cur.limited;
   for (int s = 0; s < ns; ++s) res.edge_held += st[s].active && st[s].held >= 2;
-  res.sigma = sigma_wet + cur.extra;
-  res.cavity_fraction = cur.fraction;
+  res.sigma = sigma_wet + cur.extra.head(n_unk);
+  res.cavity_fraction = cur.fraction.head(n_unk);
+  if (wake != nullptr) {
+    res.wake_source = cur.extra.tail(wake->size());
+    res.wake_fraction = cur.fraction.tail(wake->size());
+    res.wake_thickness = Eigen::VectorXd::Zero(wake->size());
+  }
   res.thickness = Eigen::VectorXd::Zero(n_unk);
   res.cp.resize(n_unk);
   const double inv = 1.0 / (v_ref * v_ref);
@@ -520,12 +398,20 @@ Status CavitySolver::SolveAt(const std::vector<Vec3>& v_in, double v_ref, const 
       sr.closure = cur.closure[s];
       sr.xi = cur.xi[s];
       sr.thickness = cur.h[s];
+      sr.wake_length = std::max(0.0, length[s] - g.total);
+      sr.supercavitating = sr.wake_length > 0;
       for (std::size_t i = 0; i + 1 < sr.thickness.size(); ++i) {
         const int u = g.panel[i];
-        const double frac = res.cavity_fraction[u];
-        res.thickness[u] = frac * 0.5 * (sr.thickness[i] + sr.thickness[i + 1]);
-        res.volume += surf.area[u] * res.thickness[u];
-        res.area += surf.area[u] * frac;
+        const double frac = cur.fraction[u], mean = frac * 0.5 * (sr.thickness[i] + sr.thickness[i + 1]);
+        if (u < n_unk) {
+          res.thickness[u] = mean;
+          res.volume += surf.area[u] * mean;
+          res.area += surf.area[u] * frac;
+        } else {
+          // the wall gap over a wake cell: the part of the cavity behind the TE
+          res.wake_thickness[u - n_unk] = mean;
+          res.wake_volume += wake->area[u - n_unk] * mean;
+        }
       }
       for (std::size_t i = 0; i < sr.thickness.size(); ++i) {
         sr.max_thickness = std::max(sr.max_thickness, sr.thickness[i]);
@@ -535,13 +421,15 @@ Status CavitySolver::SolveAt(const std::vector<Vec3>& v_in, double v_ref, const 
     }
     res.strips.push_back(std::move(sr));
   }
-  if (!res.phi.allFinite() || !res.cp.allFinite() || !std::isfinite(res.volume))
+  if (!res.phi.allFinite() || !res.cp.allFinite() || !std::isfinite(res.volume) || !std::isfinite(res.wake_volume))
     return fail(StatusCode::kNumericalError, "non-finite cavitating solution");
   for (const CavityStripResult& sr : res.strips)
     if (sr.reaches_te && final_status.ok()) {
       std::ostringstream os;
       os << "the cavity of strip " << sr.ring << " (" << (sr.side == Side::kBack ? "back" : "face")
-         << ") reaches the trailing edge: supercavitation is not solved yet";
+         << (wake != nullptr ? ") reaches the end of the wake cells (cavitation.wake_extent) or the other side's supercavity"
+             : o.supercavitation ? ") reaches the trailing edge: this host has no wake cells for a supercavity"
+                                 : ") reaches the trailing edge (cavitation.supercavitation is off)");
       final_status = Status::Make(StatusCode::kNotConverged, os.str());
     }
   for (const CavityStripResult& sr : res.strips)

@@ -79,6 +79,8 @@ struct CavityStripResult {
   double length_ratio = 0;       ///< length / side arclength (LE to TE) [-]
   double side_length = 0;        ///< side arclength LE to TE [m]
   double detachment = 0;         ///< arclength from the LE to the detachment [m] (0: at the LE)
+  bool supercavitating = false;  ///< the cavity passes the TE and closes on the wake
+  double wake_length = 0;        ///< cavity length behind the TE along the wake [m] (0 for a partial cavity)
   int detachment_panels = 0;     ///< panels from the LE to the detachment
   double closure = 0;            ///< h_end / side arclength at the last iteration [-]
   std::vector<double> xi;        ///< panel-edge arclengths from the detachment up to the cavity end [m]
@@ -101,6 +103,10 @@ struct CavitatingFlow {
   std::vector<CavityStripResult> strips;  ///< per ring and side (ring-major, back then face)
   double volume = 0;                 ///< cavity volume [m^3] (2-D: area per unit span [m^2])
   double area = 0;                   ///< cavitating surface [m^2] (2-D: length x unit span)
+  double wake_volume = 0;            ///< volume of the supercavities behind the TE [m^3] (2-D: per unit span [m^2])
+  Eigen::VectorXd wake_source;       ///< per wake cell (CavityWake): source q [m/s] (empty without cells)
+  Eigen::VectorXd wake_fraction;     ///< per wake cell: cavity-covered fraction 0..1
+  Eigen::VectorXd wake_thickness;    ///< per wake cell: mean gap between the cavity walls [m]
   int kutta_iterations = 0;
   double kutta_residual = 0;
   int cross_flow_limited = 0;        ///< panels where q_w^2 > q_c^2 forced the lagged cross-flow down
