@@ -9,6 +9,7 @@ add_library(hf_bem
   closed_body.cpp
   dense_lu.cpp
   foil2d.cpp
+  foil2d_wake.cpp
   forces.cpp
   influence.cpp
   kernels.cpp

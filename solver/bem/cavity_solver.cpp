@@ -27,6 +27,8 @@ struct SideState {
   int held = 0;                   ///< iterations in a row held on a cell edge
   bool have_prev = false;
   int held_short = 0;
+  double cap_scale = 1;  ///< the step cap / (max_step x side arclength)
+  int capped = 0;        ///< the direction the last step was capped in (0: not capped)
   int first_low = -1;  ///< the first panel from the detachment where the wetted -C_p >= sigma
   std::vector<double> h, hxi;  ///< lagged edge thicknesses and their arclengths (for dh/dw)
 };
@@ -282,7 +284,12 @@ Status CavitySolver::SolveAt(const std::vector<Vec3>& v_in, double v_ref, const 
       x.l_prev = l_now;
       x.r_prev = r_now[i];
       x.have_prev = true;
-      const double cap = o.max_step * g.total;
+      // The step cap doubles while the side keeps running into it in the same direction (a long
+      // supercavity grows by chords, not by max_step x side), and falls back when it does not.
+      const double cap = o.max_step * g.total * x.cap_scale;
+      const int dir = target > l_now + cap ? 1 : (target < l_now - cap ? -1 : 0);
+      x.cap_scale = dir != 0 && dir == x.capped ? 2 * x.cap_scale : 1.0;
+      x.capped = dir;
       target = std::clamp(target, l_now - cap, l_now + cap);
       // One supercavity per strip: a side may pass the TE only while the other side of its strip
       // ends on the body (both walls over the same cells would need two sources per cell).
@@ -424,8 +431,9 @@ Status CavitySolver::SolveAt(const std::vector<Vec3>& v_in, double v_ref, const 
   if (!res.phi.allFinite() || !res.cp.allFinite() || !std::isfinite(res.volume) || !std::isfinite(res.wake_volume))
     return fail(StatusCode::kNumericalError, "non-finite cavitating solution");
   for (const CavityStripResult& sr : res.strips)
-    if (sr.reaches_te && final_status.ok()) {
+    if (sr.reaches_te && final_status.message.find(") reaches ") == std::string::npos) {
       std::ostringstream os;
+      if (!final_status.ok()) os << final_status.message << "; ";
       os << "the cavity of strip " << sr.ring << " (" << (sr.side == Side::kBack ? "back" : "face")
          << (wake != nullptr ? ") reaches the end of the wake cells (cavitation.wake_extent) or the other side's supercavity"
              : o.supercavitation ? ") reaches the trailing edge: this host has no wake cells for a supercavity"

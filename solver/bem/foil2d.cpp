@@ -111,6 +111,7 @@ void Foil2dSolver::Build(int n) {
   gap_.resize(k_total - 1);
   for (int k = 0; k + 1 < k_total; ++k) gap_[k] = ring.centre[k + 1] - ring.centre[k];
   phi0_ = lu_.solve(-(source_ * sigma_wet_));
+  BuildWakeCells();
   if (!c_.allFinite() || !phi0_.allFinite())
     status_ = Status::Make(StatusCode::kSingular, "2-D foil: the panel matrix pi I - D is singular");
 }

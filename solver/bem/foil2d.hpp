@@ -21,6 +21,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <memory>
 #include <vector>
 
 #include "parametrization/core/status.hpp"
@@ -67,9 +68,19 @@ class Foil2dSolver : public CavityHost {
   const Eigen::MatrixXd& wake_response() const override { return c_; }
   Eigen::MatrixXd SourceResponse(const std::vector<int>& unknowns) const override;
   CavityKuttaSolution SolveKutta(const Eigen::VectorXd& phi0, const Eigen::MatrixXd& c) const override;
+  /// Wake cells on the straight wake line from the TE along the inflow (foil2d_wake.cpp): the first
+  /// as long as the back TE panel, each next 1.15 times longer up to the longest body panel, to
+  /// wake_extent() chords behind the TE.
+  const CavityWake* cavity_wake() const override { return wake_.size() > 0 ? &wake_ : nullptr; }
+  const CavityWakeMatrices* wake_matrices() const override;
+  std::vector<Vec3> WakeInflow() const override;
+  /// Length of the wake cells behind the TE [chords] (default 4); re-cuts the cells.
+  void set_wake_extent(double chords);
+  double wake_extent() const { return wake_extent_; }
 
  private:
   void Build(int le_edge);
+  void BuildWakeCells();
   std::vector<Vec2> nodes_;
   std::vector<Vec3> v_in_;
   Eigen::MatrixXd source_;
@@ -78,6 +89,10 @@ class Foil2dSolver : public CavityHost {
   Eigen::VectorXd sigma_wet_, phi0_;
   std::vector<double> gap_;  ///< arclength between consecutive control points
   CavitySurface surface_;
+  CavityWake wake_;
+  std::vector<Vec2> wake_nodes_;  ///< cell ends on the wake line, TE first
+  mutable std::unique_ptr<CavityWakeMatrices> wake_m_;
+  double wake_extent_ = 4.0;
   double alpha_, speed_;
   Status status_;
 };

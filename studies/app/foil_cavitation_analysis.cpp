@@ -33,16 +33,19 @@ const double kPartialBranchMinimum = 3 * std::sqrt(3.0);
 /// The cavity of one side, in chords.
 struct SideCavity {
   bool active = false, reaches_te = false;
-  double length = 0;         ///< along the surface from the detachment [c]
+  bool supercavitating = false;  ///< the cavity closes on the wake behind the TE
+  double wake_length = 0;    ///< cavity length behind the TE along the wake [c]
+  double length = 0;         ///< along the surface from the detachment (and on along the wake) [c]
   double detachment_x = 0;   ///< x/c of the detachment (0: at the LE)
   double length_ratio = 0;   ///< over the side's LE-to-TE arclength [-]
-  double end_x = 0;          ///< x/c of the cavity end (0 without a cavity)
+  double end_x = 0;          ///< x/c of the cavity end (0 without a cavity; behind the TE for a supercavity)
   double max_thickness = 0;  ///< [c]
 };
 
 /// The linear-theory reference of one point (flat plate at |alpha|, sigma).
 struct LinearReference {
   std::string status = "ok";  ///< ok, no_partial_solution, or the solver's status name
+  std::string branch = "partial";  ///< partial or super: the branch of the panel method's cavity
   std::string message;
   double sigma_over_2alpha = NAN, length = NAN, cl = NAN, area = NAN, max_thickness = NAN;
 };
@@ -91,14 +94,20 @@ SideCavity SideOf(const Foil2dSolver& foil, const CavitatingFlow& f, Side side) 
     c.length = s.length;
     c.length_ratio = s.length_ratio;
     c.detachment_x = SurfacePoint(foil, side, s.detachment, nullptr).x();
-    c.end_x = SurfacePoint(foil, side, s.detachment + s.length, nullptr).x();
+    c.supercavitating = s.supercavitating;
+    c.wake_length = s.wake_length;
+    // a supercavity ends on the wake line, which leaves the TE along the inflow
+    const Vec3& u = foil.inflow().front();
+    c.end_x = s.supercavitating ? foil.nodes().front().x() + s.wake_length * u.x() / u.norm()
+                                : SurfacePoint(foil, side, s.detachment + s.length, nullptr).x();
     c.max_thickness = s.max_thickness;
   }
   return c;
 }
 
-LinearReference Linear(double alpha, double sigma) {
+LinearReference Linear(double alpha, double sigma, bool super) {
   LinearReference r;
+  if (super) r.branch = "super";
   const double a = std::abs(alpha);
   if (!(a > 0)) {
     r.status = "no_partial_solution";
@@ -106,14 +115,15 @@ LinearReference Linear(double alpha, double sigma) {
     return r;
   }
   r.sigma_over_2alpha = sigma / (2 * a);
-  if (r.sigma_over_2alpha < kPartialBranchMinimum) {
+  if (!super && r.sigma_over_2alpha < kPartialBranchMinimum) {
     r.status = "no_partial_solution";
     r.message = "sigma/(2 alpha) = " + Fmt(r.sigma_over_2alpha, 4) + " is below the partial branch's minimum 3 sqrt(3) = " +
                 Fmt(kPartialBranchMinimum, 4) + ": linear theory has a supercavity only";
     return r;
   }
   LinearCavityResult res;
-  const Status st = SolveLinearCavityForSigma(a, sigma, CavityBranch::kPartial, LinearCavityOptions{}, &res);
+  const Status st =
+      SolveLinearCavityForSigma(a, sigma, super ? CavityBranch::kSuper : CavityBranch::kPartial, LinearCavityOptions{}, &res);
   if (!st.ok()) {
     r.status = StatusName(st.code);
     r.message = st.message;
@@ -137,6 +147,8 @@ double LengthOverLinear(const FoilPoint& p, double alpha, const CavityOptions& o
 Json SideJson(const SideCavity& c) {
   return {{"active", c.active},
           {"reaches_te", c.reaches_te},
+          {"supercavitating", c.supercavitating},
+          {"wake_length_over_chord", c.wake_length},
           {"length_over_chord", c.length},
           {"length_over_side", c.length_ratio},
           {"end_x_over_c", c.end_x},
@@ -172,20 +184,21 @@ void WriteSweepCsv(const AnalysisContext& ctx, const std::vector<FoilPoint>& poi
                    double alpha) {
   std::ostringstream os;
   os << Header(ctx.config, "2-D sheet cavitation") << "# wetted: C_L = " << FormatNumber(wet.cl) << ", -Cp_min = " << FormatNumber(-cp_min)
-     << " (inception sigma); linear_*: flat plate at the same |alpha| and sigma (linear theory, partial branch);"
+     << " (inception sigma); linear_*: flat plate at the same |alpha| and sigma (linear theory, on the branch of the panel method's cavity: partial, or super when it closes behind the TE);"
         " length_over_linear = suction-side length / linear length\n";
   os << "sigma,status,iterations,length_over_chord,length_over_side,end_x_over_c,area_over_c2,max_thickness_over_c,CL,CD,"
         "face_length_over_chord,face_max_thickness_over_c,linear_status,linear_length_over_chord,linear_CL,linear_area_over_c2,"
-        "length_over_linear,CL_wetted\n";
+        "length_over_linear,CL_wetted,supercavitating,wake_length_over_chord,linear_branch\n";
   for (const FoilPoint& p : points) {
     const bool v = p.has_values();
     const auto cell = [&](double x) { return v ? FiniteCell(x) : std::string(); };
     os << FormatNumber(p.sigma) << ',' << StatusName(p.status.code) << ',' << p.cavity.iterations << ',' << cell(p.back.length)
-       << ',' << cell(p.back.length_ratio) << ',' << cell(p.back.end_x) << ',' << cell(p.cavity.volume) << ','
+       << ',' << cell(p.back.length_ratio) << ',' << cell(p.back.end_x) << ',' << cell(p.cavity.volume + p.cavity.wake_volume) << ','
        << cell(p.back.max_thickness) << ',' << cell(p.cl) << ',' << cell(p.cd) << ',' << cell(p.face.length) << ','
        << cell(p.face.max_thickness) << ',' << p.linear.status << ',' << FiniteCell(p.linear.length) << ','
        << FiniteCell(p.linear.cl) << ',' << FiniteCell(p.linear.area) << ',' << FiniteCell(LengthOverLinear(p, alpha, ctx.config.cavitation.options)) << ','
-       << FiniteCell(wet.cl) << '\n';
+       << FiniteCell(wet.cl) << ',' << (p.back.supercavitating || p.face.supercavitating ? 1 : 0) << ','
+       << cell(p.back.supercavitating ? p.back.wake_length : p.face.wake_length) << ',' << p.linear.branch << '\n';
   }
   WriteCsvAtomically(ctx.out_dir / "foil_cavitation.csv", os.str());
 }
@@ -259,7 +272,8 @@ Status FoilCavitationAnalysis(AnalysisContext& ctx) {
   ScopedEigenSingleThread one;
   const double alpha = fs.angle_of_attack_deg * kDegToRad;
   const SectionShape shape(fs.thickness_form, fs.meanline, true);
-  const Foil2dSolver foil(shape, fs.thickness_ratio, fs.camber_ratio, fs.panels_per_side, alpha);
+  Foil2dSolver foil(shape, fs.thickness_ratio, fs.camber_ratio, fs.panels_per_side, alpha);
+  foil.set_wake_extent(ctx.config.cavitation.wake_extent);
   if (!foil.status().ok()) return foil.status();
   const Foil2dFlow wet = foil.SolveWetted();
   if (!wet.status.ok()) return wet.status;
@@ -291,7 +305,7 @@ Status FoilCavitationAnalysis(AnalysisContext& ctx) {
       p.back = SideOf(foil, p.cavity, Side::kBack);
       p.face = SideOf(foil, p.cavity, Side::kFace);
     }
-    p.linear = Linear(alpha, p.sigma);
+    p.linear = Linear(alpha, p.sigma, (alpha < 0 ? p.face : p.back).supercavitating);
     p.seconds = Since(ts);
     ctx.out << "  sigma " << std::setw(7) << Fmt(p.sigma, 4) << ": " << StatusName(p.status.code) << ", "
             << p.cavity.iterations << " iterations, l/c " << Fmt(alpha < 0 ? p.face.length : p.back.length, 4)
@@ -313,12 +327,16 @@ Status FoilCavitationAnalysis(AnalysisContext& ctx) {
     j["end_x_over_c"] = value(p.back.end_x);
     j["detachment_x_over_c"] = value(p.back.detachment_x);
     j["reaches_te"] = p.back.reaches_te;
-    j["area_over_chord2"] = value(p.cavity.volume);
+    j["supercavitating"] = p.back.supercavitating;
+    j["wake_length_over_chord"] = value(p.back.wake_length);
+    j["area_over_chord2"] = value(p.cavity.volume + p.cavity.wake_volume);
+    j["wake_area_over_chord2"] = value(p.cavity.wake_volume);
     j["max_thickness_over_chord"] = value(p.back.max_thickness);
     j["CL"] = value(p.cl);
     j["CD"] = value(p.cd);
     j["face"] = SideJson(p.face);
     j["linear_theory"] = {{"status", p.linear.status},
+                          {"branch", p.linear.branch},
                           {"message", p.linear.message},
                           {"sigma_over_2alpha", FiniteOrNull(p.linear.sigma_over_2alpha)},
                           {"length_over_chord", FiniteOrNull(p.linear.length)},
@@ -357,7 +375,8 @@ Status FoilCavitationAnalysis(AnalysisContext& ctx) {
       {"face", c.cavitation.options.face},
       {"detachment", ToName(c.cavitation.options.detachment)},
       {"linear_theory",
-       "flat plate at |alpha| and the same sigma, partial branch (solver/bem/linear_cavity_2d.hpp); compared with the suction "
+       "flat plate at |alpha| and the same sigma, on the branch of the panel method's cavity (partial, or super for a cavity "
+       "closing behind the TE; solver/bem/linear_cavity_2d.hpp); compared with the suction "
        "side's cavity (back for alpha >= 0). The panel method's cavity is longer: an O(alpha) nonlinear Bernoulli effect "
        "(cavity speed U sqrt(1 + sigma), not U (1 + sigma/2)), the thickness, and its grid error (about N^-0.75); see "
        "length_over_linear"},

@@ -94,6 +94,9 @@ struct CouplingConfig {
 struct CavitationConfig {
   CavityOptions options;
   std::vector<double> sigma_values = {4.0, 3.5, 3.0, 2.5, 2.0, 1.75, 1.5};  ///< sigma_n sweep, each > 0
+  /// How far behind the TE a supercavity may close, in chords of its strip (the wake cells of the
+  /// host: foil2d.hpp, steady_cavity.hpp) [-].
+  double wake_extent = 3.0;
 };
 
 /// The 2-D section of `analysis: foil_cavitation` (keys foil.*): a section of unit chord in a

@@ -54,6 +54,11 @@ std::vector<KeySpec> CavitationKeys() {
       K("cavitation.detachment_tolerance", T::kDouble,
         "search: a detachment moves forward only where the wetted panel ahead is below vapour pressure by more than this x sigma")
           .Units("-").Min(Incl(0)).Max(Incl(0.5)).Field(F(cavitation.options.detachment_tolerance)),
+      K("cavitation.supercavitation", T::kBool,
+        "a cavity reaching the TE continues over the wake and closes there (off: it stops at the TE, not_converged)")
+          .Field(F(cavitation.options.supercavitation)),
+      K("cavitation.wake_extent", T::kDouble, "how far behind the TE a supercavity may close, in chords of its strip")
+          .Units("-").Min(Incl(0.25)).Max(Incl(20)).Field(F(cavitation.wake_extent)),
       // --- 2-D section (analysis foil_cavitation; solver/bem/foil2d.hpp) ----------------------------
       K("foil.thickness_form", T::kEnum, "foil_cavitation: thickness form of the 2-D section of unit chord (closed LE and TE)")
           .Allowed(sharp).Field(F(foil_section.thickness_form)).Req(),

@@ -11,6 +11,7 @@
 #include <tuple>
 #include <vector>
 
+#include "parametrization/core/types.hpp"
 #include "studies_test_util.hpp"
 #include "tests/support/test_util.hpp"
 
@@ -158,11 +159,39 @@ cavitation:
   EXPECT_NEAR(std::stod(f[3]), det, 1e-6) << line;
 }
 
-TEST_F(FoilCavitationCli, BelowThePartialBranchIsNotConvergedAndExitsThree) {
+TEST_F(FoilCavitationCli, BelowThePartialBranchTheCavityClosesBehindTheTrailingEdge) {
   // sigma 0.7 lies below the smallest sigma of the panel method's partial cavities (about 0.91,
-  // cavity_foil_test.cpp) and below linear theory's branch minimum 2 alpha 3 sqrt(3) = 0.725 at 4 deg.
+  // cavity_foil_test.cpp) and below linear theory's branch minimum 2 alpha 3 sqrt(3) = 0.725 at
+  // 4 deg: the cavity passes the TE and closes on the wake, a supercavity. Reference: linear theory's
+  // supercavity l = 1 + (2 alpha / sigma)^2 = 1.040 (Tulin 1953); within 2 %: the panel method on
+  // 60 panels per side gives 1.046 (the thickness and the nonlinear cavity speed move it by a few
+  // tenths of a percent at this short wake length, cavity_foil_test.cpp's supercavity checks).
   TempDir dir;
   const auto c = dir.Write("foil.yaml", SmallFoil("[1.2, 0.7]"));
+  const auto out = dir.path() / "out";
+  ASSERT_EQ(Hydroflex(dir, "run '" + c.string() + "' --out '" + out.string() + "'"), 0) << Slurp(dir.path() / "stderr.txt");
+  const auto s = Summary(out);
+  EXPECT_EQ(s["status"], "ok");
+  ASSERT_EQ(s["points"].size(), 2u);
+  EXPECT_FALSE(s["points"][0]["supercavitating"].get<bool>());
+  const auto& p = s["points"][1];
+  EXPECT_EQ(p["status"], "ok");
+  EXPECT_TRUE(p["supercavitating"].get<bool>());
+  EXPECT_GT(p["wake_length_over_chord"].get<double>(), 0.0);
+  EXPECT_GT(p["end_x_over_c"].get<double>(), 1.0);
+  EXPECT_GT(p["wake_area_over_chord2"].get<double>(), 0.0);
+  EXPECT_EQ(p["linear_theory"]["branch"], "super");
+  EXPECT_NEAR(p["linear_theory"]["length_over_chord"].get<double>(), 1.0 + std::pow(2 * 4 * kDegToRad / 0.7, 2), 1e-3);
+  EXPECT_NEAR(p["length_over_linear"].get<double>(), 1.0, 0.02);
+  EXPECT_NE(Slurp(out / "foil_cavitation.csv").find(",1,"), std::string::npos);
+}
+
+TEST_F(FoilCavitationCli, WithoutSupercavitationBelowThePartialBranchIsNotConvergedAndExitsThree) {
+  // The same sigma 0.7 with cavitation.supercavitation off: no partial cavity closes (the length
+  // iteration runs out of iterations short of the TE), and the point and the run are not_converged
+  // (exit 3) with the reason, never a NaN.
+  TempDir dir;
+  const auto c = dir.Write("foil.yaml", SmallFoil("[1.2, 0.7]") + "  supercavitation: false\n");
   const auto out = dir.path() / "out";
   EXPECT_EQ(Hydroflex(dir, "run '" + c.string() + "' --out '" + out.string() + "'"), 3) << Slurp(dir.path() / "stderr.txt");
   const auto s = Summary(out);
@@ -171,6 +200,7 @@ TEST_F(FoilCavitationCli, BelowThePartialBranchIsNotConvergedAndExitsThree) {
   ASSERT_EQ(s["points"].size(), 2u);
   EXPECT_EQ(s["points"][0]["status"], "ok");
   EXPECT_EQ(s["points"][1]["status"], "not_converged");
+  EXPECT_FALSE(s["points"][1]["message"].get<std::string>().empty());
   EXPECT_EQ(s["points"][1]["linear_theory"]["status"], "no_partial_solution");
   EXPECT_TRUE(s["points"][1]["linear_theory"]["length_over_chord"].is_null());
   EXPECT_TRUE(s["points"][1]["length_over_linear"].is_null());
