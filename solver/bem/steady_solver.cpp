@@ -173,15 +173,18 @@ Status SteadyLiftingSolver::Solve(const std::vector<Vec3>& v_in, double v_ref,
 SteadyPropellerSolver::SteadyPropellerSolver(const PanelMesh& mesh, double diameter)
     : solver_(mesh), diameter_(diameter), blades_(mesh.blades) {}
 
-std::vector<Vec3> SteadyPropellerSolver::Inflow(double J, double* v_ref) const {
+std::vector<Vec3> SteadyPropellerSolver::InflowAt(double J, const std::vector<Vec3>& points) const {
   const double n_rps = kSolverRps, omega = 2 * kPi * n_rps, va = J * n_rps * diameter_;
   const Vec3 big_omega(-omega, 0, 0);
-  const auto& pts = solver_.matrices().points;
   // Inflow in the blade-fixed frame, V_in = V_A e_x - Omega x x (paper eq. 1, uniform wake).
-  std::vector<Vec3> v_in(pts.size());
-  for (std::size_t i = 0; i < pts.size(); ++i) v_in[i] = Vec3(va, 0, 0) - big_omega.cross(pts[i]);
-  *v_ref = n_rps * diameter_;
+  std::vector<Vec3> v_in(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) v_in[i] = Vec3(va, 0, 0) - big_omega.cross(points[i]);
   return v_in;
+}
+
+std::vector<Vec3> SteadyPropellerSolver::Inflow(double J, double* v_ref) const {
+  *v_ref = kSolverRps * diameter_;
+  return InflowAt(J, solver_.matrices().points);
 }
 
 void SteadyPropellerSolver::Coefficients(double rho, OpenWaterPoint* point) const {

@@ -141,6 +141,8 @@ class SteadyPropellerSolver {
   /// The inflow V_in = V_A e_x - Omega x x at the collocation points for advance ratio J, and the
   /// reference speed n D [m/s] (n = kSolverRps internally).
   std::vector<Vec3> Inflow(double J, double* v_ref) const;
+  /// The same inflow V_A e_x - Omega x x [m/s] at any blade-fixed points [m] (e.g. wake cells).
+  std::vector<Vec3> InflowAt(double J, const std::vector<Vec3>& points) const;
   /// K_T, K_Q and eta (inviscid and friction-corrected) of point->flow into *point.
   void Coefficients(double rho, OpenWaterPoint* point) const;
   double diameter() const { return diameter_; }
