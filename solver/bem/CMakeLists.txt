@@ -17,6 +17,7 @@ add_library(hf_bem
   propeller_influence.cpp
   shaft_speed.cpp
   steady_cavity.cpp
+  steady_cavity_wake.cpp
   steady_solver.cpp
   supercavity_2d.cpp
   surface_velocity.cpp

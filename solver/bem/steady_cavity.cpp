@@ -41,12 +41,15 @@ SteadyCavityHost::SteadyCavityHost(const SteadyLiftingSolver& solver) : solver_(
       r.edge[k + 1] = r.edge[k] + a + b;
     }
   }
+  BuildWakeCells();
 }
 
-void SteadyCavityHost::SetFlow(const std::vector<Vec3>& v_in, double v_ref, const SteadyOptions& options) {
+void SteadyCavityHost::SetFlow(const std::vector<Vec3>& v_in, double v_ref, const SteadyOptions& options,
+                               std::vector<Vec3> wake_inflow) {
   v_in_ = v_in;
   v_ref_ = v_ref;
   options_ = options;
+  wake_inflow_ = std::move(wake_inflow);
   PressureKuttaOptions ko = SteadyLiftingSolver::KuttaOptions(options, v_ref);
   ko.refresh_ratio = 0.5;
   kutta_ = std::make_unique<PressureKutta>(solver_->wake_response(), ko);
@@ -74,9 +77,15 @@ CavityKuttaSolution SteadyCavityHost::SolveKutta(const Eigen::VectorXd& phi0, co
 
 Status SolveSteadyCavity(const SteadyLiftingSolver& solver, SteadyCavityHost* host, CavitySolver* cavity,
                          const std::vector<Vec3>& v_in, double v_ref, const SteadyOptions& options,
-                         const CavityOptions& cavity_options, CavitatingSteadyFlow* out) {
+                         const CavityOptions& cavity_options, CavitatingSteadyFlow* out,
+                         const std::vector<Vec3>* wake_inflow) {
   CavitatingSteadyFlow& r = *out;
   r = CavitatingSteadyFlow{};
+  if (wake_inflow && !wake_inflow->empty()) {
+    const CavityWake* cells = host->cavity_wake();
+    if (static_cast<int>(wake_inflow->size()) != (cells ? cells->size() : 0))
+      return Status::Make(StatusCode::kInvalidInput, "wake inflow size differs from the number of wake cells");
+  }
   Status st = solver.Solve(v_in, v_ref, options, &r.wetted);
   if (!st.ok() && st.code != StatusCode::kNotConverged) return st;
   const PanelMesh& mesh = solver.mesh();
@@ -86,7 +95,7 @@ Status SolveSteadyCavity(const SteadyLiftingSolver& solver, SteadyCavityHost* ho
   Eigen::VectorXd sigma, phi0;
   st = solver.ExplicitPotential(v_in, &sigma, &phi0);
   if (!st.ok()) return st;
-  host->SetFlow(v_in, v_ref, options);
+  host->SetFlow(v_in, v_ref, options, wake_inflow ? *wake_inflow : std::vector<Vec3>{});
   CavityKuttaSolution start;
   start.phi = r.wetted.phi;
   start.delta_phi = r.wetted.delta_phi;
@@ -125,8 +134,11 @@ Status CavitatingPropellerSolver::Solve(double J, const SteadyOptions& options, 
   if (!propeller_->status().ok()) return cavitating->status = wetted->status = propeller_->status();
   double v_ref = 0;
   const std::vector<Vec3> v_in = propeller_->Inflow(J, &v_ref);
+  const CavityWake* cells = host_.cavity_wake();
+  const std::vector<Vec3> wake_in = cells ? propeller_->InflowAt(J, cells->point) : std::vector<Vec3>{};
   CavitatingSteadyFlow r;
-  const Status st = SolveSteadyCavity(propeller_->lifting(), &host_, &cavity_, v_in, v_ref, options, cavity_options, &r);
+  const Status st = SolveSteadyCavity(propeller_->lifting(), &host_, &cavity_, v_in, v_ref, options, cavity_options, &r,
+                                      cells ? &wake_in : nullptr);
   wetted->flow = std::move(r.wetted);
   wetted->status = wetted->flow.status;
   propeller_->Coefficients(options.rho, wetted);
