@@ -60,7 +60,7 @@ struct CavityWake {
 /// a propeller summed over the blades like the host's own matrices), S^w the cell sources', every
 /// blade's copy of a cell carrying the same source. On the face side phi- = phi+ - Delta phi.
 struct CavityWakeMatrices {
-  Eigen::MatrixXd response;    ///< N x cells: A^-1 S^w e_c, body potential per unit cell source [m]
+  Eigen::MatrixXd response;    ///< N x cells: A^-1 S^w e_c [m] (the body potential is -response q, like G delta)
   Eigen::MatrixXd dipole;      ///< cells x N: D_cj [-]
   Eigen::MatrixXd source;      ///< cells x N: S_cj [m]
   Eigen::MatrixXd wake;        ///< cells x Ns: W_cn [-]

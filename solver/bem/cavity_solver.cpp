@@ -25,6 +25,7 @@ struct SideState {
   double expand = 0;              ///< the next step where the closure does not fall [m]
   int came_from = -1;             ///< the end panel before the last move
   int held = 0;                   ///< iterations in a row held on a cell edge
+  int pin_misses = 0;             ///< iterations in a row held on an edge without a root there
   bool have_prev = false;
   int held_short = 0;
   double cap_scale = 1;  ///< the step cap / (max_step x side arclength)
@@ -315,7 +316,9 @@ Status CavitySolver::SolveAt(const std::vector<Vec3>& v_in, double v_ref, const 
       int e_new;
       double w_new;
       EndPanel(g, target, &e_new, &w_new);
-      if (e_new == x.came_from && std::abs(e_new - end[s]) == 1) {
+      // A pin whose closure keeps one sign on both sides of the edge holds no root there: after two
+      // such iterations the side moves on (the other strips have settled since it last left).
+      if (e_new == x.came_from && std::abs(e_new - end[s]) == 1 && x.pin_misses < 2) {
         // Back to the cell it just left (the lagged cross-flow moved the root over their common
         // edge): the length stays on that edge.
         w[s] = e_new > end[s] ? 1.0 : 0.0;
@@ -325,12 +328,15 @@ Status CavitySolver::SolveAt(const std::vector<Vec3>& v_in, double v_ref, const 
         // edge): the root is that edge.
         if (r_now[i] * r_before <= 0 || std::abs(r_now[i]) < o.edge_tolerance) {
           if (++x.held >= 2) --outside;
+          x.pin_misses = 0;
         } else {
           x.held = 0;
+          ++x.pin_misses;
         }
         continue;
       }
       x.held = 0;
+      x.pin_misses = 0;
       x.came_from = end[s];
       end[s] = e_new;
       w[s] = w_new;

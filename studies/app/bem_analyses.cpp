@@ -75,6 +75,7 @@ Status OpenWaterAnalysis(AnalysisContext& ctx) {
   // With flow.cavitation_number > 0 every J also gets the steady sheet cavity (steady_cavity.hpp).
   const double sigma_n = c.flow.cavitation_number;
   CavitatingPropellerSolver cavitating(solver);
+  if (Status st = cavitating.host().set_wake_extent(c.cavitation.wake_extent); !st.ok()) return st;
   std::vector<OpenWaterPoint> cav_points(sigma_n > 0 ? js.size() : 0);
   std::vector<CavitatingFlow> cavities(cav_points.size());
   for (std::size_t i = 0; i < js.size(); ++i) {

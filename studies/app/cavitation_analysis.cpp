@@ -83,6 +83,7 @@ Status CavitationAnalysis(AnalysisContext& ctx) {
   if (!solver.status().ok()) return solver.status();
   const KeyBladeLayout& layout = solver.lifting().layout();
   CavitatingPropellerSolver cavitating(solver);
+  if (Status st = cavitating.host().set_wake_extent(c.cavitation.wake_extent); !st.ok()) return st;
   const double J = c.flow.advance_ratio;
 
   std::vector<SigmaPoint> points(c.cavitation.sigma_values.size());

@@ -119,6 +119,43 @@ TEST(CavitatingPropeller, Dtmb4119FaceSheetAtHighAdvanceRatio) {
   EXPECT_LT(c.kt, wet.kt);
 }
 
+TEST(CavitatingPropeller, Dtmb4119SupercavitiesBreakTheThrustDown) {
+  // L5 / L7, DTMB 4119 at J = 0.7, 40 x 20 with hub: as sigma_n falls from 1.5 to 1.0 the back
+  // sheets pass the TE and close on the wake cells (docs/theory.md 4.6). Reference: the trend of the
+  // paper's Fig. 4 and of cavitation-tunnel K_T curves, no measured value for this blade: a partial
+  // cavity raises K_T a little (sigma_n 1.5: measured 0.2101 -> 0.2206, 16 iterations), a
+  // supercavity unloads the blade (sigma_n 1.0: 0.2101 -> 0.1931, 10K_Q 0.3562 -> 0.3445,
+  // 14 iterations, 9 strips from r/R 0.64 with a cavity behind the TE). Asserted: both ok; at 1.0 at least 5 strips
+  // supercavitating, a positive wall gap on every covered cell, K_T at least 5 % below the wetted
+  // K_T and below the sigma_n 1.5 value, at most 20 iterations.
+  const PanelMesh mesh = Mesh4119(40, 20, true);
+  SteadyPropellerSolver prop(mesh, 0.3048);
+  ASSERT_TRUE(prop.status().ok());
+  CavitatingPropellerSolver cav(prop);
+  const Case partial = SolveAt(&cav, 1.5, CavityLengthMethod::kNewton);
+  const Case super = SolveAt(&cav, 1.0, CavityLengthMethod::kNewton);
+  ASSERT_TRUE(partial.status.ok()) << partial.status.message;
+  ASSERT_TRUE(super.status.ok()) << super.status.message;
+  int n_super = 0;
+  double r_min = 1;
+  for (const auto& s : super.f.strips)
+    if (s.active && s.supercavitating) {
+      ++n_super;
+      r_min = std::min(r_min, StripRadius(prop, s.ring));
+    }
+  for (Eigen::Index c = 0; c < super.f.wake_thickness.size(); ++c)
+    if (super.f.wake_fraction[c] > 0) EXPECT_GT(super.f.wake_thickness[c], 0.0) << "cell " << c;
+  std::printf("sigma_n 1.5: K_T %.4f -> %.4f (%d it); sigma_n 1.0: %d supercavitating strips from r/R %.2f, V %.3e + %.3e m^3 "
+              "behind the TE, K_T %.4f -> %.4f, 10K_Q %.4f -> %.4f, %d it, %.2f s\n", partial.wet.kt, partial.cav.kt,
+              partial.f.iterations, n_super, r_min, super.f.volume, super.f.wake_volume, super.wet.kt, super.cav.kt,
+              10 * super.wet.kq, 10 * super.cav.kq, super.f.iterations, super.seconds);
+  EXPECT_GE(n_super, 5);
+  EXPECT_GT(super.f.wake_volume, 0.0);
+  EXPECT_LT(super.cav.kt, 0.95 * super.wet.kt);
+  EXPECT_LT(super.cav.kt, partial.cav.kt);
+  EXPECT_LE(super.f.iterations, 20);
+}
+
 TEST(CavitatingPropeller, Dtmb4119ThreeGridsLong) {
   // L5 grid study (30 x 15, 40 x 20, 60 x 30 with hub, J = 0.7): Newton (the default) converges on
   // every grid at both sigma_n in at most 10 iterations (measured 7-9); the per-strip secant stalls
