@@ -49,13 +49,25 @@ Status CavitySolver::Solve(const std::vector<Vec3>& v_in, double v_ref, const Ei
   // that does not end ok, once more from the wetted low-pressure runs themselves: the extended
   // start saves iterations on most points, but near the longest partial cavities it can lead the
   // iteration to a planform it cannot close. The iterations of both attempts are counted.
+  // Inside the search every pass after the first starts from the cavity ends of the pass before
+  // (warm), and where that does not end ok, from the plain start.
+  std::vector<double> warm;
   auto solve_at = [&](const std::vector<int>& off) {
-    Status st = SolveAt(v_in, v_ref, sigma_wet, phi_explicit, wetted, wetted_cp, o, off, out);
+    Status st = SolveAt(v_in, v_ref, sigma_wet, phi_explicit, wetted, wetted_cp, o, off, warm, out);
+    if (st.code == StatusCode::kNotConverged && !warm.empty()) {
+      CavitatingFlow cold;
+      const int it = out->iterations, solves = out->planform_solves;
+      const Status again = SolveAt(v_in, v_ref, sigma_wet, phi_explicit, wetted, wetted_cp, o, off, {}, &cold);
+      cold.iterations += it;
+      cold.planform_solves += solves;
+      *out = std::move(cold);
+      st = again;
+    }
     if (st.code != StatusCode::kNotConverged || o.first_length_factor == 1.0 || o.initial_length > 0) return st;
     CavityOptions plain = o;
     plain.first_length_factor = 1.0;
     CavitatingFlow retry;
-    const Status again = SolveAt(v_in, v_ref, sigma_wet, phi_explicit, wetted, wetted_cp, plain, off, &retry);
+    const Status again = SolveAt(v_in, v_ref, sigma_wet, phi_explicit, wetted, wetted_cp, plain, off, {}, &retry);
     retry.iterations += out->iterations;
     retry.planform_solves += out->planform_solves;
     if (again.ok()) {
@@ -91,6 +103,9 @@ Status CavitySolver::Solve(const std::vector<Vec3>& v_in, double v_ref, const Ei
     st = solve_at(offset);
     ++passes;
     if ((!st.ok() && st.code != StatusCode::kNotConverged) || passes >= o.max_detachment_passes) break;
+    warm.assign(ns, 0.0);
+    for (int s = 0; s < ns; ++s)
+      if (out->strips[s].active) warm[s] = out->strips[s].detachment + out->strips[s].length;
     const std::vector<SideGeometry> sides = BuildSides(surf, offset);
     bool changed = false;
     for (int s = 0; s < ns; ++s) {

@@ -68,7 +68,7 @@ const Eigen::MatrixXd& CavitySolver::Columns(const std::vector<int>& unknowns, s
 Status CavitySolver::SolveAt(const std::vector<Vec3>& v_in, double v_ref, const Eigen::VectorXd& sigma_wet,
                              const Eigen::VectorXd& phi_explicit, const CavityKuttaSolution& wetted,
                              const Eigen::VectorXd& wetted_cp, const CavityOptions& o, const std::vector<int>& offsets,
-                             CavitatingFlow* out) {
+                             const std::vector<double>& first_end, CavitatingFlow* out) {
   CavitatingFlow& res = *out;
   res = CavitatingFlow{};
   auto fail = [&](StatusCode c, const std::string& m) {
@@ -109,6 +109,13 @@ Status CavitySolver::SolveAt(const std::vector<Vec3>& v_in, double v_ref, const 
     st[s].allowed = (g.side == Side::kBack ? o.back : o.face) && g.skew <= kMaxGridSkew;
     if (!st[s].allowed) continue;
     const int n = g.body;
+    if (!first_end.empty() && first_end[s] > g.detachment) {
+      // warm start (the detachment search's next pass): the cavity end of the pass before
+      st[s].active = true;
+      st[s].l = std::clamp(first_end[s] - g.detachment, g.xe[1], g.xe.back() * (1 - 1e-9));
+      st[s].expand = o.first_step * g.total;
+      continue;
+    }
     if (o.initial_length > 0) {
       st[s].active = true;
       st[s].l = std::clamp(o.initial_length * g.total, g.xe[1], g.xe[n] * (1 - 1e-9));

@@ -1,6 +1,6 @@
 /// \file cavity_solver.hpp
-/// \brief Steady sheet cavity on a lifting surface: partial cavities on the back and the face,
-/// detaching at the leading edge, with their extent and thickness part of the solution (paper
+/// \brief Steady sheet cavity on a lifting surface: partial and supercavities on the back and the
+/// face, with their extent and thickness part of the solution (paper
 /// (Young 2007) sect. 2.5.2-2.5.4; docs/theory.md 4). One unit for the 2-D foil and the 3-D key
 /// blade: it works on any CavityHost (cavity_host.hpp).
 ///
@@ -47,11 +47,13 @@
 /// cross-flow sends back and forth over one edge is held on it (edge_held; the lag is then relaxed
 /// by 1/2) and accepted there when its closure changes sign across the edge or stays below
 /// edge_tolerance. A cavity whose thickness goes negative (its surface would cut into the blade:
-/// the detachment belongs further aft, and there is no detachment search yet; below -2 % of the
+/// the detachment belongs further aft, which the detachment search handles; below -2 % of the
 /// largest thickness, so that the round-off dip after an LE detachment passes) ends kNotConverged
 /// naming the strip. A strip's cavity vanishes when even its one-panel planform closes with h < 0, twice;
-/// a cavity that wants to pass the TE stops there (supercavities are not solved: status
-/// kNotConverged naming the strip). Strips whose grid lines are nearly parallel (|t.v| > 0.95, the
+/// a cavity that wants to pass the TE continues over the host's wake cells (CavityWake) and closes
+/// there (docs/theory.md 4.6: their Green's-formula rows join the cavity system, the thickness
+/// marches on over them); without cells, with cavitation.supercavitation off, or beyond the last
+/// cell it stops (status kNotConverged naming the strip). Strips whose grid lines are nearly parallel (|t.v| > 0.95, the
 /// tip strips of a propeller) stay wetted.
 /// Pressure: C_p = -sigma on the cavitating panels (f-weighted on the split panel), from the
 /// velocity elsewhere. Linearised placement: the cavity lies on the panels under it.
@@ -139,12 +141,13 @@ class CavitySolver {
 
  private:
   /// The solve with the detachment of side i (ring-major, back then face) offsets[i] panels
-  /// downstream of the LE (cavity_solver.cpp); Solve runs it once (options.detachment =
+  /// downstream of the LE (cavity_solver.cpp), started from the cavity ends first_end[i] (arclength
+  /// from the LE; empty or not past the detachment: the start of the options); Solve runs it once (options.detachment =
   /// leading_edge) or inside the detachment search (cavity_detachment.cpp).
   Status SolveAt(const std::vector<Vec3>& v_in, double v_ref, const Eigen::VectorXd& sigma_wet,
                  const Eigen::VectorXd& phi_explicit, const CavityKuttaSolution& wetted,
                  const Eigen::VectorXd& wetted_cp, const CavityOptions& options, const std::vector<int>& offsets,
-                 CavitatingFlow* out);
+                 const std::vector<double>& first_end, CavitatingFlow* out);
   const Eigen::MatrixXd& Columns(const std::vector<int>& unknowns, std::vector<int>* index);
   const CavityHost* host_;
   Eigen::MatrixXd g_;                       ///< cached A^-1 S columns

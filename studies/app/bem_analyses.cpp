@@ -128,7 +128,8 @@ Status OpenWaterAnalysis(AnalysisContext& ctx) {
                           {"KQ", Value(cv ? q.kq : nan)},
                           {"eta", Value(cv ? q.eta : nan)},
                           {"volume_m3", Value(cv ? cavities[i].volume : nan)},
-                          {"area_m2", Value(cv ? cavities[i].area : nan)}};
+                          {"area_m2", Value(cv ? cavities[i].area : nan)},
+                          {"wake_volume_m3", Value(cv ? cavities[i].wake_volume : nan)}};
       AddCavityIterationJson(q.status, cavities[i], &jp["cavitating"]);
       if (!q.status.ok()) {
         failures += (failures.empty() ? "" : "; ") + ("J = " + Fmt(js[i], 4) + " cavity: " + q.status.message);

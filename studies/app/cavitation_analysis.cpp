@@ -124,6 +124,7 @@ Status CavitationAnalysis(AnalysisContext& ctx) {
     j["KQ_inviscid"] = FiniteOrNull(v ? p.cav.kq_inviscid : NAN);
     j["volume_m3"] = FiniteOrNull(v ? p.cavity.volume : NAN);
     j["area_m2"] = FiniteOrNull(v ? p.cavity.area : NAN);
+    j["wake_volume_m3"] = FiniteOrNull(v ? p.cavity.wake_volume : NAN);
     j["back"] = {{"max_length_ratio", lb}, {"max_thickness_m", hb}};
     j["face"] = {{"max_length_ratio", lf}, {"max_thickness_m", hf}};
     j["solve_s"] = p.seconds;
@@ -180,10 +181,10 @@ Status CavitationAnalysis(AnalysisContext& ctx) {
     std::ostringstream os;
     os << "# hydroflex " << HF_VERSION << ": cavity per strip and side of case " << c.name
        << "; detachment_ratio, length_ratio = LE-to-detachment arclength, cavity length (from the detachment) /"
-          " LE-to-TE arclength of the side;"
+          " LE-to-TE arclength of the side (above 1: a supercavity, closing wake_length_m behind the TE);"
           " expanded blade: x_le_over_D = r theta_s / cos(phi) / D - chord_over_D / 2 (skew along the pitch helix)\n";
     os << "sigma_n,strip,r_R,side,active,reaches_te,detachment_ratio,length_ratio,length_m,closure,max_thickness_m,"
-          "x_le_over_D,chord_over_D\n";
+          "x_le_over_D,chord_over_D,supercavitating,wake_length_m\n";
     for (const SigmaPoint& p : points)
       for (const CavityStripResult& s : p.cavity.strips) {
         const double r = strip_r[static_cast<std::size_t>(s.ring)];
@@ -193,7 +194,8 @@ Status CavitationAnalysis(AnalysisContext& ctx) {
            << (s.active ? 1 : 0) << ',' << (s.reaches_te ? 1 : 0) << ',' << FiniteCell(s.detachment / s.side_length)
            << ',' << FiniteCell(s.length_ratio) << ','
            << FiniteCell(s.length) << ',' << FiniteCell(s.closure) << ',' << FiniteCell(s.max_thickness) << ','
-           << Fmt(x_mid - 0.5 * chord, 8) << ',' << Fmt(chord, 8) << '\n';
+           << Fmt(x_mid - 0.5 * chord, 8) << ',' << Fmt(chord, 8) << ',' << (s.supercavitating ? 1 : 0) << ','
+           << FiniteCell(s.wake_length) << '\n';
       }
     WriteCsvAtomically(ctx.out_dir / "cavity_strips.csv", os.str());
   }

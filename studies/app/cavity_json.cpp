@@ -15,6 +15,9 @@ void AddCavityIterationJson(const Status& status, const CavitatingFlow& cavity, 
   o["closure_residual"] = FiniteOrNull(cavity.residual);
   o["edge_held"] = cavity.edge_held;
   o["detachment_passes"] = cavity.detachment_passes;
+  int super = 0;
+  for (const CavityStripResult& r : cavity.strips) super += r.active && r.supercavitating;
+  o["supercavitating_strips"] = super;
   o["warnings"] = cavity.warnings;
 }
 

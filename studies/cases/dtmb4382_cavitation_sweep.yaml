@@ -1,13 +1,12 @@
 # DTMB 4382 (5 blades, 36 deg tip skew): K_T and K_Q against the cavitation number, the trend of
-# the paper's Fig. 4 (docs/validation.md L5, "sigma sweep").
-# Purpose : steady sheet cavitation at the design J = 0.889 from sigma_n = 6 down to 1.0: the back
-#           sheet grows from the tip inwards; the cavitating K_T, K_Q beside the wetted ones, the
-#           planform on the expanded (skewed) blade. What it shows today (docs/validation.md L5):
-#           the wetted -C_p,n,min is 2.97 near the tip, but on this skewed blade the strips above
-#           r/R ~ 0.9 have nearly parallel grid lines and stay wetted, so no cavity forms down to
-#           sigma_n = 1.5; at 1.0 long mid-radius cavities form whose thickness goes negative (their
-#           detachment belongs aft: no detachment search yet), status not_converged (exit 3). The
-#           thrust breakdown of the paper's Fig. 4 also needs supercavities, not solved yet.
+# the paper's Fig. 4 (docs/validation.md L5, "DTMB 4382").
+# Purpose : steady sheet cavitation at J = 0.7 from sigma_n = 3 down to 0.8 with the detachment
+#           search: partial back sheets that raise K_T a little (3.0-1.5), then supercavities closing
+#           behind the TE (docs/theory.md 4.6) and the breakdown of thrust (1.2-0.8: K_T 0.302 wetted,
+#           0.329 at 1.5, 0.227 at 1.0, 0.177 at 0.8). The other J of Fig. 4: set flow.advance_ratio
+#           (0.889, the design point: converged down to sigma_n 1.0, K_T 0.206 -> 0.187; 1.05: not
+#           converged below sigma_n 2, docs/validation.md L5). The strips above r/R ~ 0.9 have nearly
+#           parallel grid lines on this skewed blade and stay wetted (docs/theory.md 4.3).
 # Data    : studies/data/dtmb4382/geometry.csv (Boswell 1971 series, one secondary source; the
 #           table's rake column X_R/R is zero); NACA 66 (TMB modified) thickness, NACA a = 0.8 mean
 #           line (series particulars); D = 0.3048 m (model); the digitised open-water curve beside it
@@ -43,13 +42,15 @@ mesh:
   wake: {enabled: true, pitch: geometric, revolutions: 3.0, panel_angle_deg: 6.0}
   hub: {enabled: true}
 flow:
-  advance_ratio: 0.889        # design point (K_T 0.208, 10 K_Q 0.445 measured)
+  advance_ratio: 0.7          # the design point is 0.889 (K_T 0.208, 10 K_Q 0.445 measured)
   density: 1000.0
 cavitation:
-  sigma_values: [6.0, 5.0, 4.0, 3.0, 2.5, 2.0, 1.5, 1.0]
+  sigma_values: [3.0, 2.0, 1.5, 1.2, 1.0, 0.8]
   back: true
   face: false
   length_method: newton
+  detachment: search
+  supercavitation: true
 bem:
   kutta: pressure
   friction_coefficient: 0.004
