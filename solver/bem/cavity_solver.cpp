@@ -292,11 +292,12 @@ Status CavitySolver::SolveAt(const std::vector<Vec3>& v_in, double v_ref, const 
       x.l_prev = l_now;
       x.r_prev = r_now[i];
       x.have_prev = true;
-      // The step cap doubles while the side keeps running into it in the same direction (a long
-      // supercavity grows by chords, not by max_step x side), and falls back when it does not.
+      // Past the TE the step cap doubles while the side keeps running into it in the same direction
+      // (a long supercavity grows by chords, not by max_step x side), and falls back when it does
+      // not; a partial cavity keeps the plain cap.
       const double cap = o.max_step * g.total * x.cap_scale;
       const int dir = target > l_now + cap ? 1 : (target < l_now - cap ? -1 : 0);
-      x.cap_scale = dir != 0 && dir == x.capped ? 2 * x.cap_scale : 1.0;
+      x.cap_scale = dir != 0 && dir == x.capped && l_now > g.total ? 2 * x.cap_scale : 1.0;
       x.capped = dir;
       target = std::clamp(target, l_now - cap, l_now + cap);
       // One supercavity per strip: a side may pass the TE only while the other side of its strip

@@ -93,7 +93,7 @@ TEST(CavitatingPropeller, Dtmb4119LeadingEdgeBackSheetOnTheOuterRadii) {
 TEST(CavitatingPropeller, Dtmb4119FaceSheetAtHighAdvanceRatio) {
   // L5, face cavitation: at J = 1.1 the face sees the suction peak at the LE; sigma_n = 2.0, face
   // only: the iteration closes, the cavities are on the face only, and they lower the thrust (the
-  // face pressure drops to p_v): measured K_T 0.0270 -> 0.0085 at 40 x 20, 11 iterations.
+  // face pressure drops to p_v): measured K_T 0.0270 -> 0.0085 at 40 x 20, 8 iterations.
   const PanelMesh mesh = Mesh4119(40, 20, true);
   SteadyPropellerSolver prop(mesh, 0.3048);
   ASSERT_TRUE(prop.status().ok());
@@ -117,15 +117,31 @@ TEST(CavitatingPropeller, Dtmb4119FaceSheetAtHighAdvanceRatio) {
   EXPECT_GE(face, 3);
   EXPECT_GT(f.volume, 0.0);
   EXPECT_LT(c.kt, wet.kt);
+  // Face supercavities: at sigma_n 0.7 the face sheets pass the TE (docs/theory.md 4.6; measured 12
+  // of 15 cavitating strips close behind the TE, K_T -> -0.0036, 22 iterations).
+  co.sigma = 0.7;
+  const Status s2 = cav.Solve(1.1, SteadyOptions{}, co, &wet, &c, &f);
+  ASSERT_TRUE(s2.ok()) << s2.message;
+  int super = 0;
+  for (const auto& s : f.strips) {
+    if (!s.active) continue;
+    EXPECT_EQ(s.side, Side::kFace);
+    super += s.supercavitating;
+  }
+  std::printf("J 1.1, sigma_n 0.7, face: %d supercavitating strips, V %.3e + %.3e m^3, K_T %.4f -> %.4f, %d iterations\n",
+              super, f.volume, f.wake_volume, wet.kt, c.kt, f.iterations);
+  EXPECT_GE(super, 5);
+  EXPECT_GT(f.wake_volume, 0.0);
+  EXPECT_LT(c.kt, 0.0085);
 }
 
 TEST(CavitatingPropeller, Dtmb4119SupercavitiesBreakTheThrustDown) {
   // L5 / L7, DTMB 4119 at J = 0.7, 40 x 20 with hub: as sigma_n falls from 1.5 to 1.0 the back
   // sheets pass the TE and close on the wake cells (docs/theory.md 4.6). Reference: the trend of the
   // paper's Fig. 4 and of cavitation-tunnel K_T curves, no measured value for this blade: a partial
-  // cavity raises K_T a little (sigma_n 1.5: measured 0.2101 -> 0.2206, 16 iterations), a
+  // cavity raises K_T a little (sigma_n 1.5: measured 0.2101 -> 0.2208, 18 iterations), a
   // supercavity unloads the blade (sigma_n 1.0: 0.2101 -> 0.1931, 10K_Q 0.3562 -> 0.3445,
-  // 14 iterations, 9 strips from r/R 0.64 with a cavity behind the TE). Asserted: both ok; at 1.0 at least 5 strips
+  // 16 iterations, 9 strips from r/R 0.64 with a cavity behind the TE). Asserted: both ok; at 1.0 at least 5 strips
   // supercavitating, a positive wall gap on every covered cell, K_T at least 5 % below the wetted
   // K_T and below the sigma_n 1.5 value, at most 20 iterations.
   const PanelMesh mesh = Mesh4119(40, 20, true);

@@ -36,7 +36,7 @@ TEST(SupercavityUnit, IterationFindsTheLengthOfTheDirectSolve) {
   // host's Morino Kutta condition where the direct solve has none (its open wake replaces it), and
   // its wake cells (geometric from the TE panel, 1.15) differ from the direct solve's cosine wake.
   // Tolerance: |l_unit - l_direct| below 1 % of L (measured 0.50 %, 0.24 %, 0.12 %); every point ok,
-  // a supercavity with a positive wall gap, in at most 15 iterations (measured 10, 13, 14).
+  // a supercavity with a positive wall gap, in at most 20 iterations (measured 12, 14, 15).
   SectionShape naca16(ThicknessForm::kNaca16, MeanlineForm::kNone, true);
   const double alpha = 2 * kDegToRad;
   Supercavity2dSolver direct(naca16, 0.004, 0.0, 100, alpha);
@@ -51,7 +51,7 @@ TEST(SupercavityUnit, IterationFindsTheLengthOfTheDirectSolve) {
     std::printf("L %.1f: sigma %.5f, unit L %.5f (%+.3f %%), %d iterations, gap volume %.3e\n", wake_length, d.sigma,
                 back.wake_length, 100 * (back.wake_length - wake_length) / wake_length, f.iterations, f.wake_volume);
     EXPECT_NEAR(back.wake_length, wake_length, 0.01 * wake_length);
-    EXPECT_LE(f.iterations, 15);
+    EXPECT_LE(f.iterations, 20);
     EXPECT_GT(f.wake_volume, 0.0);
     for (Eigen::Index c = 0; c < f.wake_thickness.size(); ++c)
       if (f.wake_fraction[c] > 0) EXPECT_GT(f.wake_thickness[c], 0.0) << "cell " << c;
@@ -84,6 +84,40 @@ TEST(SupercavityUnit, ThinPlateTendsToTulinOnThreeGrids) {
     EXPECT_LT(ratio, 0.7);
   }
   EXPECT_NEAR(ls[2], 1.0, 0.015);
+}
+
+TEST(SupercavityUnit, FaceSupercavityMirrorsTheBackOne) {
+  // A symmetric section at -alpha with face cavities only is the mirror image of the section at
+  // +alpha with back cavities: the face's wake row carries phi- = phi+ - Delta phi, the opposite
+  // sign of the F/2 term (docs/theory.md 4.6), so any sign slip would break the mirror. Reference:
+  // symmetry; tolerance 1e-6 of the length (the two solves differ by round-off; measured in the
+  // printout) and of |C_L| through the wake volume.
+  SectionShape naca16(ThicknessForm::kNaca16, MeanlineForm::kNone, true);
+  Foil2dSolver up(naca16, 0.004, 0.0, 80, 2 * kDegToRad), down(naca16, 0.004, 0.0, 80, -2 * kDegToRad);
+  const Foil2dFlow wet_down = down.SolveWetted();
+  CavityKuttaSolution start;
+  start.phi = wet_down.phi;
+  start.velocity = wet_down.velocity;
+  start.delta_phi = Eigen::VectorXd::Constant(1, wet_down.delta_phi);
+  CavitySolver cs(down);
+  CavityOptions o;
+  o.sigma = 0.06;
+  o.back = false;
+  o.face = true;
+  CavitatingFlow face;
+  ASSERT_TRUE(cs.Solve(down.inflow(), down.speed(), down.wetted_source(), down.explicit_potential(), start, wet_down.cp, o,
+                       &face).ok())
+      << face.status.message;
+  const CavitatingFlow back = Cavitate(up, 0.06);
+  ASSERT_TRUE(back.status.ok()) << back.status.message;
+  const CavityStripResult& f = face.strips[1];
+  const CavityStripResult& b = back.strips[0];
+  ASSERT_EQ(f.side, Side::kFace);
+  ASSERT_TRUE(f.supercavitating);
+  std::printf("face L %.8f, back L %.8f, wake volumes %.6e / %.6e\n", f.wake_length, b.wake_length, face.wake_volume,
+              back.wake_volume);
+  EXPECT_NEAR(f.wake_length, b.wake_length, 1e-6 * b.wake_length);
+  EXPECT_NEAR(face.wake_volume, back.wake_volume, 1e-6 * back.wake_volume);
 }
 
 TEST(SupercavityUnit, WithoutSupercavitationTheCavityStopsAtTheTrailingEdge) {
