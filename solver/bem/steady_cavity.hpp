@@ -65,6 +65,8 @@ class SteadyCavityHost : public CavityHost {
   const CavityWakeMatrices* wake_matrices() const override;
   /// The wake inflow of the last SetFlow (empty: none given).
   std::vector<Vec3> WakeInflow() const override { return wake_inflow_; }
+  /// Per cell: its mesh panel on the key blade (strip and age in the panel's strip and chord_index).
+  const std::vector<int>& cell_panels() const { return cell_panel_; }
   /// Outcome of the wake_matrices() build (ok before it), or why there are no cells.
   const Status& wake_status() const { return wake_status_; }
 

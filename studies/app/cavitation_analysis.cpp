@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <map>
 #include <sstream>
 
 #include "hf/config.hpp"
@@ -44,9 +45,31 @@ void SideExtent(const CavitatingFlow& f, Side side, double* length, double* thic
     }
 }
 
+/// The wall gap of every covered wake cell by (strip, age), signed: > 0 over a back supercavity,
+/// < 0 over a face one.
+using WakeCellGap = std::map<std::pair<int, int>, double>;
+
+WakeCellGap WakeGaps(const PanelMesh& mesh, const SteadyCavityHost& host, const CavitatingFlow& f) {
+  WakeCellGap out;
+  const std::vector<int>& cells = host.cell_panels();
+  if (f.wake_thickness.size() != static_cast<Eigen::Index>(cells.size())) return out;
+  std::map<int, double> sign;  // per strip: the side of its supercavity
+  for (const CavityStripResult& s : f.strips)
+    if (s.active && s.supercavitating) sign[s.ring] = s.side == Side::kBack ? 1.0 : -1.0;
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    const Panel& p = mesh.panels[cells[c]];
+    if (f.wake_fraction[c] > 0 && sign.count(p.strip)) out[{p.strip, p.chord_index}] = sign[p.strip] * f.wake_thickness[c];
+  }
+  return out;
+}
+
 /// The blade's surface with every node of a blade panel moved along the mean normal of its panels
 /// by the mean cavity thickness of those panels (each blade carries the key blade's cavity).
-PanelMesh DisplacedByCavity(const PanelMesh& mesh, const KeyBladeLayout& layout, const Eigen::VectorXd& thickness) {
+/// Behind the TE the wake panels under a supercavity (every blade's copy of a cell) move their nodes
+/// by the wall gap, towards the back for a back supercavity and the face for a face one: the other
+/// wall is the wake sheet itself (linearised placement, docs/theory.md 4.6).
+PanelMesh DisplacedByCavity(const PanelMesh& mesh, const KeyBladeLayout& layout, const Eigen::VectorXd& thickness,
+                            const WakeCellGap& wake = {}) {
   PanelMesh out = mesh;
   std::vector<double> h(mesh.nodes.size(), 0.0);
   std::vector<Vec3> n(mesh.nodes.size(), Vec3::Zero());
@@ -58,6 +81,17 @@ PanelMesh DisplacedByCavity(const PanelMesh& mesh, const KeyBladeLayout& layout,
     for (int node : panel.nodes) {
       h[node] += thickness[u];
       n[node] += panel.normal;
+      ++count[node];
+    }
+  }
+  for (std::size_t p = 0; p < mesh.panels.size(); ++p) {
+    const Panel& panel = mesh.panels[p];
+    if (panel.kind != PanelKind::kWake) continue;
+    const auto it = wake.find({panel.strip, panel.chord_index});
+    if (it == wake.end()) continue;
+    for (int node : panel.nodes) {
+      h[node] += std::abs(it->second);
+      n[node] += (it->second < 0 ? -1.0 : 1.0) * panel.normal;
       ++count[node];
     }
   }
@@ -231,7 +265,14 @@ Status CavitationAnalysis(AnalysisContext& ctx) {
       if (p.cav.flow.cp.size() != layout.size() || p.cavity.thickness.size() != layout.size()) continue;
       const std::size_t np = mesh->panels.size();
       VtuField cp{1, std::vector<double>(np, 0.0)}, h{1, std::vector<double>(np, 0.0)}, fr{1, std::vector<double>(np, 0.0)};
+      const WakeCellGap gaps = WakeGaps(*mesh, cavitating.host(), p.cavity);
       for (std::size_t k = 0; k < np; ++k) {
+        const Panel& panel = mesh->panels[k];
+        if (panel.kind == PanelKind::kWake) {
+          const auto g = gaps.find({panel.strip, panel.chord_index});
+          if (g != gaps.end()) h.values[k] = std::abs(g->second);  // the wall gap behind the TE
+          continue;
+        }
         const int u = layout.fold[k];
         if (u < 0) continue;
         cp.values[k] = p.cav.flow.cp[u];
@@ -241,7 +282,7 @@ Status CavitationAnalysis(AnalysisContext& ctx) {
       const std::string tag = std::to_string(i);
       WritePanelMeshVtu(ctx.out_dir / ("panels_sigma_" + tag + ".vtu"), *mesh, {},
                         {{"cp", cp}, {"cavity_thickness", h}, {"cavity_fraction", fr}});
-      WritePanelMeshVtu(ctx.out_dir / ("cavity_surface_" + tag + ".vtu"), DisplacedByCavity(*mesh, layout, p.cavity.thickness),
+      WritePanelMeshVtu(ctx.out_dir / ("cavity_surface_" + tag + ".vtu"), DisplacedByCavity(*mesh, layout, p.cavity.thickness, gaps),
                         {}, {{"cavity_thickness", h}});
     }
   }

@@ -64,6 +64,44 @@ TEST_F(CavitationCli, SigmaSweepWritesPointsTablesAndFields) {
   EXPECT_NE(Slurp(out / "cavity_strips.csv").find("sigma_n,strip,r_R,side,active"), std::string::npos);
 }
 
+TEST_F(CavitationCli, SupercavitiesReachTheSummaryAndTheStripTable) {
+  // sigma_n 1.0 on the coarse case: the back sheets of the outer strips pass the TE and close on
+  // the wake (docs/theory.md 4.6): summary.json counts the supercavitating strips and the volume
+  // behind the TE, the longest back cavity is longer than its side, K_T is below the wetted one
+  // (the thrust breakdown; measured 0.2170 -> 0.1854, 5 strips), and cavity_strips.csv flags the
+  // strips with their length behind the TE.
+  TempDir dir;
+  const auto c = dir.Write("cav.yaml", Small4119("[1.0]"));
+  const auto out = dir.path() / "out";
+  ASSERT_EQ(Hydroflex(dir, "run '" + c.string() + "' --out '" + out.string() + "'"), 0)
+      << Slurp(dir.path() / "stderr.txt");
+  const auto s = Summary(out);
+  ASSERT_EQ(s["points"].size(), 1u);
+  const auto& p = s["points"][0];
+  EXPECT_EQ(p["status"], "ok") << p["message"];
+  EXPECT_GE(p["supercavitating_strips"].get<int>(), 3);
+  EXPECT_GT(p["wake_volume_m3"].get<double>(), 0.0);
+  EXPECT_GT(p["back"]["max_length_ratio"].get<double>(), 1.0);
+  EXPECT_LT(p["KT"].get<double>(), 0.95 * s["cavitation"]["KT_wetted"].get<double>());
+  const std::string strips = Slurp(out / "cavity_strips.csv");
+  EXPECT_NE(strips.find("chord_over_D,supercavitating,wake_length_m"), std::string::npos);
+  std::istringstream is(strips);
+  int flagged = 0;
+  for (std::string line; std::getline(is, line);) {
+    if (line.empty() || line[0] == '#' || line.rfind("sigma_n", 0) == 0) continue;
+    std::vector<std::string> f;
+    std::stringstream ls(line);
+    for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
+    ASSERT_EQ(f.size(), 15u) << line;
+    if (f[13] == "1") {
+      ++flagged;
+      EXPECT_GT(std::stod(f[14]), 0.0) << line;
+    }
+  }
+  EXPECT_EQ(flagged, p["supercavitating_strips"].get<int>());
+  EXPECT_TRUE(std::filesystem::exists(out / "cavity_surface_0.vtu"));
+}
+
 TEST_F(CavitationCli, DetachmentSearchIsReportedPerPointAndStrip) {
   // cavitation.detachment: search on the coarse case: the run is ok, summary.json names the mode,
   // every point reports its passes (>= 1) and its warnings (none here: the search starts every
