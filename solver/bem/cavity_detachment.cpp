@@ -81,13 +81,15 @@ Status CavitySolver::Solve(const std::vector<Vec3>& v_in, double v_ref, const Ei
     out->detachment_passes = 1;
     return st;
   }
-  // Start: the first panel of each side (from the first half) where the wetted flow is below the
+  // Start: the first panel of each side (from the first three quarters) where the wetted flow is below the
   // vapour pressure.
   const std::vector<SideGeometry> le_sides = BuildSides(surf, std::vector<int>(ns, 0));
   std::vector<int> limit(ns);
   for (int s = 0; s < ns; ++s) {
     const SideGeometry& g = le_sides[s];
-    limit[s] = static_cast<int>(g.panel.size()) / 2;
+    // the detachment stays in the first three quarters of the side (half was too short on the
+    // skewed DTMB 4382 at sigma_n 0.8: a strip near r/R 0.9 needed its detachment at 55 % chord)
+    limit[s] = 3 * static_cast<int>(g.panel.size()) / 4;
     for (int i = offset[s]; i < limit[s]; ++i)
       if (-wetted_cp[g.panel[i]] >= o.sigma - o.inception_margin) {
         offset[s] = i;

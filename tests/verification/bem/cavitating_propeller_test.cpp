@@ -216,12 +216,12 @@ TEST(CavitatingPropeller, Dtmb4119ChordwiseStudyWithDetachmentSearchLong) {
   // sigma_n = 3, 20 spanwise panels, 80 / 120 / 160 panels per side (NC = 160, 240, 320), the
   // detachment search on: on these grids the inner cavitating strips need their detachment 2-3
   // panels aft of the LE (with it held at the LE their thickness goes negative). Measured volume
-  // 2.128e-8, 1.829e-8, 1.870e-8 m^3 (NC = 100 outside this test: 3.48e-8): the last change is
-  // 2.2 % (the 2 % narrowly missed at this sigma_n; at sigma_n 2, measured outside the test,
-  // 3.44e-7, 3.25e-7, 3.19e-7: 1.8 %). The differences need not fall monotonically in the area: a
+  // 2.128e-8, 1.816e-8, 1.838e-8 m^3 (NC = 100 outside this test: 3.48e-8): the last change is
+  // 1.2 % (the 2 %; at sigma_n 2, measured outside the test, 3.44e-7, 3.25e-7, 3.19e-7:
+  // 1.8 %). The differences need not fall monotonically in the area: a
   // border strip whose wetted -C_p,min is barely above sigma_n carries a cavity of 2 % of its chord
   // on some grids and none (a warning) on others. Asserted: ok on every grid, the volume differences
-  // fall, the last volume change below 3 %, K_T with the cavity within 0.5 % between the two finest.
+  // fall, the last volume change below 2 %, K_T with the cavity within 0.5 % between the two finest.
   std::vector<double> volume, area, kt;
   for (int nc : {160, 240, 320}) {
     const PanelMesh mesh = Mesh4119(nc, 20, true);
@@ -247,7 +247,7 @@ TEST(CavitatingPropeller, Dtmb4119ChordwiseStudyWithDetachmentSearchLong) {
                 nc, strips, moved, f.detachment_passes, f.volume, f.area, wet.kt, c.kt);
   }
   EXPECT_LT(std::abs(volume[2] - volume[1]), std::abs(volume[1] - volume[0]));
-  EXPECT_LT(std::abs(volume[2] / volume[1] - 1), 0.03);
+  EXPECT_LT(std::abs(volume[2] / volume[1] - 1), 0.02);
   EXPECT_NEAR(kt[2] / kt[1], 1.0, 5e-3);
 }
 
