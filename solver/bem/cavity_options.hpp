@@ -69,6 +69,10 @@ struct CavityOptions {
   /// A cavity that reaches the TE continues over the host's wake cells and closes there
   /// (docs/theory.md 4.6); off, it stops at the TE with status not_converged.
   bool supercavitation = true;
+  /// Cavities also on the strips whose grid lines are nearly parallel (|t.v| > 0.95: the tip
+  /// strips of a propeller, where the chord collapses), with the cross-flow terms dropped on them
+  /// (docs/theory.md 4.3); off, those strips stay wetted.
+  bool tip_strips = false;
   bool cross_flow = true;       ///< keep the lagged cross-flow in the dynamic condition and dh/dv in the kinematic one
 };
 

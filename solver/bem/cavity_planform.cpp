@@ -61,7 +61,8 @@ void SolvePlanform(const PlanformInput& in, const std::vector<SideLag>& lag, con
     for (int i = 0; i <= std::max(last, 1); ++i) {
       const int u = g.panel[i];
       const double qc2 = o.sigma * v_ref * v_ref + v_in[u].squaredNorm();
-      double qw = o.cross_flow ? velocity_at(q_lag, g, i).dot(g.w[i]) : 0.0;  // lagged cross-flow normal to t
+      // lagged cross-flow normal to t (none on the nearly parallel tip strips, CavityOptions::tip_strips)
+      double qw = o.cross_flow && g.skew <= kMaxGridSkew ? velocity_at(q_lag, g, i).dot(g.w[i]) : 0.0;
       if (qw * qw >= qc2) {
         qw *= 0.5;
         ++p->limited;
@@ -196,7 +197,7 @@ void SolvePlanform(const PlanformInput& in, const std::vector<SideLag>& lag, con
       // outboard for q_w < 0; its lagged h at this xi, 0 where it is wetted), implicit in h:
       // vt h' + kappa (h - h_up) = delta, kappa = |q_w| / dw.
       double kappa = 0, h_up = 0;
-      const double qw = o.cross_flow ? q.dot(g.w[i]) : 0.0;
+      const double qw = o.cross_flow && g.skew <= kMaxGridSkew ? q.dot(g.w[i]) : 0.0;
       const int up = qw > 0 ? g.inboard : (g.outboard >= 0 ? g.outboard : -1);
       if (qw != 0 && up >= 0 && i < static_cast<int>(sides[up].panel.size())) {
         const double dw = std::abs((g.point[i] - sides[up].point[i]).dot(g.w[i]));

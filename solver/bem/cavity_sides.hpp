@@ -12,6 +12,11 @@
 
 namespace hf {
 
+/// Largest |cos theta| = |t.v| between the chordwise and spanwise grid lines of a strip the cavity
+/// unit treats like any other; beyond it (the tip strips of a propeller) the strip stays wetted, or
+/// with CavityOptions::tip_strips cavitates without the cross-flow terms.
+constexpr double kMaxGridSkew = 0.95;
+
 /// One side of one strip, panels in flow order from the detachment (the LE, or `offset` panels
 /// downstream of it), then (with a CavityWake) the wake cells of its strip behind the TE, indexed
 /// cell_base + c (the host's size + the cell), which a supercavity covers.

@@ -14,8 +14,6 @@ namespace {
 
 
 
-/// Largest |cos theta| between the chordwise and spanwise grid lines of a cavitating strip.
-constexpr double kMaxGridSkew = 0.95;
 
 /// Iteration state of one side.
 struct SideState {
@@ -105,8 +103,9 @@ Status CavitySolver::SolveAt(const std::vector<Vec3>& v_in, double v_ref, const 
     // A strip whose grid lines are nearly parallel (the tip strips of a propeller, where the chord
     // collapses and the LE line turns) is left wetted: there the cross-flow normal to the chordwise
     // line is most of the speed and the strips an upwind difference reaches are a fraction of a
-    // panel apart; with them the DTMB 4119 iteration diverged (docs/theory.md 4.3).
-    st[s].allowed = (g.side == Side::kBack ? o.back : o.face) && g.skew <= kMaxGridSkew;
+    // panel apart; with them the DTMB 4119 iteration diverged (docs/theory.md 4.3). With
+    // options.tip_strips they cavitate without the cross-flow terms (cavity_planform.cpp).
+    st[s].allowed = (g.side == Side::kBack ? o.back : o.face) && (g.skew <= kMaxGridSkew || o.tip_strips);
     if (!st[s].allowed) continue;
     const int n = g.body;
     if (!first_end.empty() && first_end[s] > g.detachment) {

@@ -57,6 +57,9 @@ std::vector<KeySpec> CavitationKeys() {
       K("cavitation.supercavitation", T::kBool,
         "a cavity reaching the TE continues over the wake and closes there (off: it stops at the TE, not_converged)")
           .Field(F(cavitation.options.supercavitation)),
+      K("cavitation.tip_strips", T::kBool,
+        "cavities also on the tip strips whose grid lines are nearly parallel (|cos| > 0.95), without the cross-flow terms there; off: they stay wetted")
+          .Field(F(cavitation.options.tip_strips)),
       K("cavitation.wake_extent", T::kDouble, "how far behind the TE a supercavity may close, in chords of its strip")
           .Units("-").Min(Incl(0.25)).Max(Incl(20)).Field(F(cavitation.wake_extent)),
       // --- 2-D section (analysis foil_cavitation; solver/bem/foil2d.hpp) ----------------------------

@@ -172,6 +172,43 @@ TEST(CavitatingPropeller, Dtmb4119SupercavitiesBreakTheThrustDown) {
   EXPECT_LE(super.f.iterations, 20);
 }
 
+TEST(CavitatingPropeller, Dtmb4119TipStripsOption) {
+  // cavitation.tip_strips: the strips above r/R ~ 0.96, whose grid lines are nearly parallel
+  // (|t.v| > 0.95) and whose wetted -C_p,n reaches 8-40 round the cut tip, cavitate too, without
+  // the cross-flow terms there (docs/theory.md 4.3). No measured reference: asserted are the
+  // mechanics (ok at sigma_n 3 in at most 10 iterations, measured 7; cavities on the tip strips,
+  // measured 10 strips from r/R 0.78 to the tip) and that the rest of the blade barely changes (K_T
+  // within 1 % of the default run: measured 0.2133 against 0.2140).
+  const PanelMesh mesh = Mesh4119(40, 20, true);
+  SteadyPropellerSolver prop(mesh, 0.3048);
+  ASSERT_TRUE(prop.status().ok());
+  CavitatingPropellerSolver cav(prop);
+  CavityOptions co;
+  co.sigma = 3.0;
+  OpenWaterPoint wet, plain, tip;
+  CavitatingFlow f;
+  ASSERT_TRUE(cav.Solve(0.7, SteadyOptions{}, co, &wet, &plain, &f).ok());
+  double r_plain = 0;
+  for (const auto& s : f.strips)
+    if (s.active) r_plain = std::max(r_plain, StripRadius(prop, s.ring));
+  co.tip_strips = true;
+  const Status st = cav.Solve(0.7, SteadyOptions{}, co, &wet, &tip, &f);
+  ASSERT_TRUE(st.ok()) << st.message;
+  double r_tip = 0;
+  int strips = 0;
+  for (const auto& s : f.strips)
+    if (s.active) {
+      r_tip = std::max(r_tip, StripRadius(prop, s.ring));
+      ++strips;
+    }
+  std::printf("tip strips: %d strips up to r/R %.3f (default: up to %.3f), V %.3e m^3, K_T %.4f (default %.4f), %d it\n",
+              strips, r_tip, r_plain, f.volume, tip.kt, plain.kt, f.iterations);
+  EXPECT_LE(f.iterations, 10);
+  EXPECT_LT(r_plain, 0.965);
+  EXPECT_GT(r_tip, 0.98);
+  EXPECT_NEAR(tip.kt / plain.kt, 1.0, 0.01);
+}
+
 TEST(CavitatingPropeller, Dtmb4119ThreeGridsLong) {
   // L5 grid study (30 x 15, 40 x 20, 60 x 30 with hub, J = 0.7): Newton (the default) converges on
   // every grid at both sigma_n in at most 10 iterations (measured 7-9); the per-strip secant stalls
