@@ -129,7 +129,14 @@ Status CavitySolver::SolveAt(const std::vector<Vec3>& v_in, double v_ref, const 
     int i1 = i0;
     while (i1 + 1 < n && -wetted_cp[g.panel[i1 + 1]] >= o.sigma - o.inception_margin) ++i1;
     st[s].active = true;
-    st[s].l = std::clamp(o.first_length_factor * g.xe[i1 + 1], g.xe[1], 0.5 * g.xe[n]);
+    // At most half the side; where the estimate passes the TE and the side has wake cells, a
+    // supercavity ending 10 % of the side behind the TE: beyond the TE the closure falls with the
+    // length, and the capped steps grow from there (2-D thin foil: 12-15 iterations from half the
+    // side, 5-9 from here; starting at the estimate itself overshoots partial cavities on strips
+    // with a long low-pressure run, as the DTMB 4119 tip strips: 27 iterations instead of 6).
+    const double first = o.first_length_factor * g.xe[i1 + 1];
+    const bool super = first >= g.total && static_cast<int>(g.panel.size()) > n;
+    st[s].l = super ? std::min(1.1 * g.total, g.xe.back() * (1 - 1e-9)) : std::clamp(first, g.xe[1], 0.5 * g.xe[n]);
     st[s].expand = o.first_step * g.total;
   }
 

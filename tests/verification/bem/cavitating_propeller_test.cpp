@@ -140,8 +140,8 @@ TEST(CavitatingPropeller, Dtmb4119SupercavitiesBreakTheThrustDown) {
   // sheets pass the TE and close on the wake cells (docs/theory.md 4.6). Reference: the trend of the
   // paper's Fig. 4 and of cavitation-tunnel K_T curves, no measured value for this blade: a partial
   // cavity raises K_T a little (sigma_n 1.5: measured 0.2101 -> 0.2208, 18 iterations), a
-  // supercavity unloads the blade (sigma_n 1.0: 0.2101 -> 0.1931, 10K_Q 0.3562 -> 0.3445,
-  // 16 iterations, 9 strips from r/R 0.64 with a cavity behind the TE). Asserted: both ok; at 1.0 at least 5 strips
+  // supercavity unloads the blade (sigma_n 1.0: 0.2101 -> 0.1930, 10K_Q 0.3562 -> 0.3444,
+  // 15 iterations, 9 strips from r/R 0.64 with a cavity behind the TE). Asserted: both ok; at 1.0 at least 5 strips
   // supercavitating, a positive wall gap on every covered cell, K_T at least 5 % below the wetted
   // K_T and below the sigma_n 1.5 value, at most 20 iterations.
   const PanelMesh mesh = Mesh4119(40, 20, true);

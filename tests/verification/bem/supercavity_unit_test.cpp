@@ -36,7 +36,9 @@ TEST(SupercavityUnit, IterationFindsTheLengthOfTheDirectSolve) {
   // host's Morino Kutta condition where the direct solve has none (its open wake replaces it), and
   // its wake cells (geometric from the TE panel, 1.15) differ from the direct solve's cosine wake.
   // Tolerance: |l_unit - l_direct| below 1 % of L (measured 0.50 %, 0.24 %, 0.12 %); every point ok,
-  // a supercavity with a positive wall gap, in at most 20 iterations (measured 12, 14, 15).
+  // a supercavity with a positive wall gap, in at most 10 iterations (the L3 figure;
+  // measured 5, 8, 9: the first planform ends just behind the TE where the wetted low-pressure run
+  // says the cavity passes it, docs/theory.md 4.6).
   SectionShape naca16(ThicknessForm::kNaca16, MeanlineForm::kNone, true);
   const double alpha = 2 * kDegToRad;
   Supercavity2dSolver direct(naca16, 0.004, 0.0, 100, alpha);
@@ -51,7 +53,7 @@ TEST(SupercavityUnit, IterationFindsTheLengthOfTheDirectSolve) {
     std::printf("L %.1f: sigma %.5f, unit L %.5f (%+.3f %%), %d iterations, gap volume %.3e\n", wake_length, d.sigma,
                 back.wake_length, 100 * (back.wake_length - wake_length) / wake_length, f.iterations, f.wake_volume);
     EXPECT_NEAR(back.wake_length, wake_length, 0.01 * wake_length);
-    EXPECT_LE(f.iterations, 20);
+    EXPECT_LE(f.iterations, 10);
     EXPECT_GT(f.wake_volume, 0.0);
     for (Eigen::Index c = 0; c < f.wake_thickness.size(); ++c)
       if (f.wake_fraction[c] > 0) EXPECT_GT(f.wake_thickness[c], 0.0) << "cell " << c;
