@@ -3,7 +3,7 @@
 # Purpose : steady sheet cavitation at J = 0.7 from sigma_n = 3 down to 0.8 with the detachment
 #           search: partial back sheets that raise K_T a little (3.0-1.5), then supercavities closing
 #           behind the TE (docs/theory.md 4.6) and the breakdown of thrust (1.2-0.8: K_T 0.302 wetted,
-#           0.329 at 1.5, 0.227 at 1.0, 0.177 at 0.8). The other J of Fig. 4: set flow.advance_ratio
+#           0.329 at 1.5, 0.228 at 1.0, 0.177 at 0.8). The other J of Fig. 4: set flow.advance_ratio
 #           (0.889, the design point: K_T 0.206 wetted, 0.187 at 1.0, 0.139 at 0.8; 1.05: 0.124,
 #           0.099 at 1.0, 0.068 at 0.8, sigma_n 1.5 not converged; docs/validation.md L5). The strips
 #           above r/R ~ 0.9 have nearly parallel grid lines on this skewed blade and stay wetted
