@@ -14,19 +14,25 @@
 namespace hf {
 namespace {
 
-CavitatingFlow Cavitate(const Foil2dSolver& foil, double sigma, bool super = true) {
+/// The cavity unit on `foil` with options `o`, started from its wetted flow.
+CavitatingFlow Cavitate(const Foil2dSolver& foil, const CavityOptions& o) {
   const Foil2dFlow wet = foil.SolveWetted();
   CavityKuttaSolution start;
   start.phi = wet.phi;
   start.velocity = wet.velocity;
   start.delta_phi = Eigen::VectorXd::Constant(1, wet.delta_phi);
   CavitySolver cs(foil);
-  CavityOptions o;
-  o.sigma = sigma;
-  o.supercavitation = super;
   CavitatingFlow out;
   cs.Solve(foil.inflow(), foil.speed(), foil.wetted_source(), foil.explicit_potential(), start, wet.cp, o, &out);
   return out;
+}
+
+/// Back cavities only at sigma, supercavitation on or off.
+CavitatingFlow Cavitate(const Foil2dSolver& foil, double sigma, bool super = true) {
+  CavityOptions o;
+  o.sigma = sigma;
+  o.supercavitation = super;
+  return Cavitate(foil, o);
 }
 
 TEST(SupercavityUnit, IterationFindsTheLengthOfTheDirectSolve) {
@@ -96,20 +102,12 @@ TEST(SupercavityUnit, FaceSupercavityMirrorsTheBackOne) {
   // printout) and of |C_L| through the wake volume.
   SectionShape naca16(ThicknessForm::kNaca16, MeanlineForm::kNone, true);
   Foil2dSolver up(naca16, 0.004, 0.0, 80, 2 * kDegToRad), down(naca16, 0.004, 0.0, 80, -2 * kDegToRad);
-  const Foil2dFlow wet_down = down.SolveWetted();
-  CavityKuttaSolution start;
-  start.phi = wet_down.phi;
-  start.velocity = wet_down.velocity;
-  start.delta_phi = Eigen::VectorXd::Constant(1, wet_down.delta_phi);
-  CavitySolver cs(down);
   CavityOptions o;
   o.sigma = 0.06;
   o.back = false;
   o.face = true;
-  CavitatingFlow face;
-  ASSERT_TRUE(cs.Solve(down.inflow(), down.speed(), down.wetted_source(), down.explicit_potential(), start, wet_down.cp, o,
-                       &face).ok())
-      << face.status.message;
+  const CavitatingFlow face = Cavitate(down, o);
+  ASSERT_TRUE(face.status.ok()) << face.status.message;
   const CavitatingFlow back = Cavitate(up, 0.06);
   ASSERT_TRUE(back.status.ok()) << back.status.message;
   const CavityStripResult& f = face.strips[1];
