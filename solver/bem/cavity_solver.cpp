@@ -135,7 +135,8 @@ Status CavitySolver::SolveAt(const std::vector<Vec3>& v_in, double v_ref, const 
     // side, 5-9 from here; starting at the estimate itself overshoots partial cavities on strips
     // with a long low-pressure run, as the DTMB 4119 tip strips: 27 iterations instead of 6).
     const double first = o.first_length_factor * g.xe[i1 + 1];
-    const bool super = first >= g.total && static_cast<int>(g.panel.size()) > n;
+    const bool other_super = s % 2 == 1 && st[s - 1].active && st[s - 1].l > sides[s - 1].total;  // one per strip
+    const bool super = first >= g.total && static_cast<int>(g.panel.size()) > n && !other_super;
     st[s].l = super ? std::min(1.1 * g.total, g.xe.back() * (1 - 1e-9)) : std::clamp(first, g.xe[1], 0.5 * g.xe[n]);
     st[s].expand = o.first_step * g.total;
   }
