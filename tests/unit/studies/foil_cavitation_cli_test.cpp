@@ -27,18 +27,9 @@ using test::TempDir;
 nlohmann::json Summary(const std::filesystem::path& dir) { return nlohmann::json::parse(Slurp(dir / "summary.json")); }
 
 /// NACA 16-006 at 4 deg on a coarse grid (60 panels per side), two cavitation numbers.
+/// The studies tests' small 2-D section with a sweep of `sigmas`.
 std::string SmallFoil(const std::string& sigmas = "[1.4, 1.2]") {
-  return R"(# small 2-D section of the studies tests
-case:
-  name: small_foil
-  analysis: foil_cavitation
-foil:
-  thickness_form: naca16
-  thickness_ratio: 0.06
-  angle_of_attack_deg: 4.0
-  panels_per_side: 60
-cavitation:
-  sigma_values: )" + sigmas + "\n";
+  return test::kFoilSectionCase + "cavitation:\n  sigma_values: " + sigmas + "\n";
 }
 
 /// The first line of `text` that is not a comment.

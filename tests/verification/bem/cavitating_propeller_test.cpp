@@ -10,16 +10,12 @@
 #include "solver/bem/steady_cavity.hpp"
 #include "tests/support/blade_fixtures.hpp"
 #include "tests/support/dtmb4119_panels.hpp"
+#include "tests/support/dtmb4119_mesh.hpp"
 
 namespace hf {
 namespace {
 
-PanelMesh Mesh4119(int nc, int mr, bool hub) {
-  PanelMesh mesh;
-  const Status st = test::Dtmb4119Panels(nc, mr, hub, &mesh);
-  EXPECT_TRUE(st.ok()) << st.message;
-  return mesh;
-}
+PanelMesh Mesh4119(int nc, int mr, bool hub) { return test::Dtmb4119Mesh(nc, mr, hub); }
 
 /// r/R of the LE panel of blade strip `ring` (its control point).
 double StripRadius(const SteadyPropellerSolver& prop, int ring) {

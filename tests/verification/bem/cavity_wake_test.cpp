@@ -14,17 +14,13 @@
 #include "solver/bem/shaft_speed.hpp"
 #include "solver/bem/steady_cavity.hpp"
 #include "tests/support/dtmb4119_panels.hpp"
+#include "tests/support/dtmb4119_mesh.hpp"
 #include "tests/support/wing_meshes.hpp"
 
 namespace hf {
 namespace {
 
-PanelMesh Mesh4119(int nc, int mr, bool hub) {
-  PanelMesh mesh;
-  const Status st = test::Dtmb4119Panels(nc, mr, hub, &mesh);
-  EXPECT_TRUE(st.ok()) << st.message;
-  return mesh;
-}
+PanelMesh Mesh4119(int nc, int mr, bool hub) { return test::Dtmb4119Mesh(nc, mr, hub); }
 
 /// Rectangular wing of chord 1, span 4, NACA 00xx thickness 6 % (closed TE), n panels per side.
 PanelMesh RectangularWing(int n, int mr, double wake_spans = 20.0) {

@@ -18,16 +18,14 @@
 #include "solver/bem/steady_solver.hpp"
 #include "tests/support/blade_fixtures.hpp"
 #include "tests/support/dtmb4119_panels.hpp"
+#include "tests/support/dtmb4119_mesh.hpp"
 #include "tests/support/test_util.hpp"
 
 namespace hf {
 namespace {
 
 PanelMesh Mesh4119(int nc, int mr, bool hub = false, double revolutions = 3.0) {
-  PanelMesh mesh;
-  const Status st = test::Dtmb4119Panels(nc, mr, hub, &mesh, revolutions);
-  EXPECT_TRUE(st.ok()) << st.message;
-  return mesh;
+  return test::Dtmb4119Mesh(nc, mr, hub, revolutions);
 }
 
 /// PROPAN blade K_T (KTP) and K_Q (KQP) by J.

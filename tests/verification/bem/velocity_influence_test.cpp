@@ -16,15 +16,13 @@
 #include "solver/bem/velocity_influence.hpp"
 #include "tests/support/blade_fixtures.hpp"
 #include "tests/support/dtmb4119_panels.hpp"
+#include "tests/support/dtmb4119_mesh.hpp"
 
 namespace hf {
 namespace {
 
 PanelMesh Mesh4119(int nc, int mr, int blades = 3, double revolutions = 3.0) {
-  PanelMesh mesh;
-  const Status st = test::Dtmb4119Panels(nc, mr, false, &mesh, revolutions, blades);
-  EXPECT_TRUE(st.ok()) << st.message;
-  return mesh;
+  return test::Dtmb4119Mesh(nc, mr, false, revolutions, blades);
 }
 
 /// A solved DTMB 4119 case at J = 0.833 (pressure Kutta), with its velocity matrices.
